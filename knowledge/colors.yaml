@@ -1,0 +1,16 @@
+# Colours: the words for each colour, and how the renderer shows it.
+#   words: adjectives naming the colour (multi-word phrases allowed)
+#   style: a rich colour for the terminal
+#   letter: the one-letter code of the colour in Train Robots board files
+colors:
+  red: {words: [red, crimson, scarlet], style: red, letter: R}
+  green: {words: [green, lime], style: green, letter: G}
+  blue: {words: [blue, "dark blue", navy, "navy blue", "deep blue"], style: blue, letter: B}
+  yellow: {words: [yellow, gold, golden], style: yellow, letter: Y}
+  cyan: {words: [cyan, turquoise, "light blue", "sky blue", "sky-blue", "light-blue", aqua, teal, "baby blue"], style: cyan, letter: C}
+  magenta: {words: [magenta, purple, pink, violet, "light purple", "dark pink", lilac, mauve, fuchsia], style: magenta, letter: M}
+  gray: {words: [gray, grey, "light gray", "light grey", "dark gray", "dark grey", silver], style: bright_black, letter: X}
+  white: {words: [white], style: white, letter: W}
+  black: {words: [black], style: black}
+  orange: {words: [orange], style: dark_orange}
+  brown: {words: [brown], style: orange4}

@@ -1,0 +1,3 @@
+from karel_nlu.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,75 @@
+"""The `karel` command: the REPL by default, and subcommands
+show / parse / run / eval. Every user-caused problem ends as a one-line
+message and an exit status, never a traceback."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from karel_nlu import __version__
+from karel_nlu.errors import FileError, KarelError
+
+EXIT_OK, EXIT_FAIL, EXIT_BAD_FILE = 0, 1, 2
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="karel",
+        description="Karel, a robot in a grid world that understands English. "
+                    "With no command, starts the interactive REPL.",
+    )
+    p.add_argument("--version", action="version", version=f"karel-nlu {__version__}")
+    p.add_argument("--world", metavar="FILE", help="world file for the REPL (default: the paper's demo world)")
+    p.add_argument("--no-color", action="store_true", help="plain ASCII output, no colour")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+
+    show = sub.add_parser("show", help="draw a world file (YAML, Stanford Karel .w, Train Robots .txt)")
+    show.add_argument("world", metavar="WORLD")
+    show.add_argument("--json", action="store_true", help="print the state as JSON")
+    show.add_argument("--no-color", action="store_true", help="plain ASCII, no colour")
+    return p
+
+
+def _load(path: str | None):
+    from karel_nlu.paths import default_world
+    from karel_nlu.world.formats import load_world
+
+    return load_world(path or default_world())
+
+
+def cmd_show(args: argparse.Namespace) -> int:
+    world = _load(args.world)
+    if args.json:
+        print(json.dumps(world.to_json(), indent=2))
+        return EXIT_OK
+    from karel_nlu import render
+
+    render.print_world(world, color=False if args.no_color else None)
+    return EXIT_OK
+
+
+def cmd_repl(args: argparse.Namespace) -> int:
+    world = _load(args.world)
+    from karel_nlu import render
+
+    render.print_world(world, color=False if args.no_color else None)
+    return EXIT_OK
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    handlers = {"show": cmd_show, None: cmd_repl}
+    try:
+        return handlers[args.command](args)
+    except FileError as exc:
+        print(exc.message, file=sys.stderr)
+        return EXIT_BAD_FILE
+    except KarelError as exc:
+        print(exc.message, file=sys.stderr)
+        return EXIT_FAIL
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:
+        return EXIT_OK
