@@ -135,6 +135,11 @@ class World:
     # World-specific senses of words, e.g. {"box": "block"} on a board where
     # people call cubes boxes. Consulted by the lexicon when grounding.
     words: Mapping[str, str] = field(default_factory=dict)
+    # Painted corners (Stanford Karel's paint_corner): cell -> colour word.
+    paint: Mapping[Cell, str] = field(default_factory=dict)
+    # Stanford Karel's animation speed, 0..1, kept so that a .w file
+    # round-trips; it is presentation, not state, so equality ignores it.
+    speed: float | None = None
 
     # ----- identity -------------------------------------------------------
     def key(self) -> tuple:
@@ -145,6 +150,7 @@ class World:
             tuple(sorted((c, s) for c, s in self.contents.items() if s)),
             (r.cell, r.facing, r.level, r.holding, tuple(sorted(r.bag.items()))),
             tuple(sorted((t.id, t.type, t.color, t.size, t.height) for t in self.things.values())),
+            tuple(sorted(self.paint.items())),
         )
 
     def __eq__(self, other: object) -> bool:
@@ -315,7 +321,7 @@ class World:
             if self.is_held(tid):
                 entry["held"] = True
             things.append(entry)
-        return {
+        out = {
             "name": self.name,
             "view": self.view.value,
             "size": list(self.size),
@@ -328,3 +334,6 @@ class World:
             "walls": [{"cell": list(w.cell), "side": w.side.value if w.side else None}
                       for w in sorted(self.walls, key=Wall.sort_key)],
         }
+        if self.paint:
+            out["paint"] = [{"cell": list(c), "color": col} for c, col in sorted(self.paint.items())]
+        return out
