@@ -231,8 +231,8 @@ def test_print_world_to_a_console_without_a_terminal_is_ascii():
 
 
 # ----- the command line ----------------------------------------------------
-def run_show(env: dict[str, str], tty: bool) -> str:
-    cmd = [sys.executable, "-m", "karel_nlu", "show", "worlds/demo.yaml"]
+def run_show(env: dict[str, str], tty: bool, flags: tuple[str, ...] = ("show",)) -> str:
+    cmd = [sys.executable, "-m", "karel_nlu", *flags, "worlds/demo.yaml"]
     env = {**os.environ, **env}
     if not tty:
         return subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True,
@@ -257,10 +257,12 @@ def run_show(env: dict[str, str], tty: bool) -> str:
     return b"".join(chunks).decode("utf-8")
 
 
-@pytest.mark.parametrize("env,tty", [({}, False), ({"NO_COLOR": "1"}, False),
-                                     ({"NO_COLOR": "1"}, True), ({"TERM": "dumb"}, True)])
-def test_show_without_colour_is_plain_ascii(env, tty):
-    out = run_show(env, tty)
+@pytest.mark.parametrize("env,tty,flags", [
+    ({}, False, ("show",)), ({"NO_COLOR": "1"}, False, ("show",)), ({"NO_COLOR": "1"}, True, ("show",)),
+    ({"TERM": "dumb"}, True, ("show",)), ({}, True, ("show", "--no-color")),
+    ({}, True, ("--no-color", "show"))])
+def test_show_without_colour_is_plain_ascii(env, tty, flags):
+    out = run_show({"TERM": "xterm-256color", **env}, tty, flags)
     assert ESC not in out and out.isascii()
     assert "Karel at (1, 1) facing east, holding nothing, bag: 10 diamonds." in out
 

@@ -28,7 +28,9 @@ def _parser() -> argparse.ArgumentParser:
     show = sub.add_parser("show", help="draw a world file (YAML, Stanford Karel .w, Train Robots .txt)")
     show.add_argument("world", metavar="WORLD")
     show.add_argument("--json", action="store_true", help="print the state as JSON")
-    show.add_argument("--no-color", action="store_true", help="plain ASCII, no colour")
+    # SUPPRESS: without it the subcommand's default False would undo `karel --no-color show`
+    show.add_argument("--no-color", action="store_true", default=argparse.SUPPRESS,
+                      help="plain ASCII, no colour")
     return p
 
 
