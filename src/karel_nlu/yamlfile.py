@@ -70,7 +70,11 @@ def _convert(node: yaml.Node, path: str, scalars: yaml.SafeLoader) -> Any:
             seq.append(_convert(item, path, scalars))
             seq.item_lines.append(item.start_mark.line + 1)
         return seq
-    # Scalars: the safe constructor decides int/float/bool/null/str from the tag.
+    # Scalars: the safe constructor decides int/float/bool/null/str from the
+    # tag, except that only true/false are booleans (as in YAML 1.2): "on",
+    # "off", "yes" and "no" are words in this project's files.
+    if node.tag == "tag:yaml.org,2002:bool" and node.value.lower() not in ("true", "false"):
+        return node.value
     return scalars.construct_object(node, deep=True)
 
 

@@ -1,0 +1,117 @@
+"""Chart parsing of a word lattice with NLTK, and reading meanings off the
+packed chart without ever enumerating trees.
+
+The lattice's lexical edges (tokens.py) go straight into an NLTK `Chart` as
+complete preterminal edges, one per (span, category); NLTK's bottom-up
+predict-combine and fundamental rules do the rest. The chart is a packed
+forest: `chart.child_pointer_lists(edge)` gives every way an edge was built.
+`Forest.values(edge)` computes each edge's meanings bottom-up, memoised,
+keeping the cheapest few per edge, so a PP chain with a million readings
+costs what its chart costs.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+from typing import Any, Callable
+
+from karel_nlu.stp.grammar import START, compiled
+from karel_nlu.stp.tokens import Edge, Lattice
+
+PER_EDGE = 24  # meanings kept per chart edge (cheapest first)
+
+
+@dataclass(frozen=True)
+class Alt:
+    """One meaning of a chart edge, with what it cost to get it."""
+
+    cost: int
+    value: Any
+    corrections: tuple[tuple[str, str], ...] = ()
+
+
+def build_chart(lat: Lattice):
+    """Run NLTK's bottom-up chart parser over the lattice."""
+    from nltk.grammar import Nonterminal
+    from nltk.parse.chart import (BottomUpPredictCombineRule, Chart, SingleEdgeFundamentalRule,
+                                  TreeEdge)
+
+    grammar, _ = compiled()
+    n = len(lat.words)
+    chart = Chart([w.text for w in lat.words])
+    lexical: dict[tuple[int, int, str], list[Edge]] = {}
+    for e in lat.edges:
+        lexical.setdefault((e.start, e.end, e.sense.cat), []).append(e)
+    agenda = []
+    for (i, j, cat) in lexical:
+        edge = TreeEdge((i, j), Nonterminal(cat), tuple(w.text for w in lat.words[i:j]), dot=j - i)
+        if chart.insert(edge, ()):
+            agenda.append(edge)
+    rules = [BottomUpPredictCombineRule(), SingleEdgeFundamentalRule()]
+    agenda.reverse()
+    while agenda:
+        edge = agenda.pop()
+        for rule in rules:
+            agenda.extend(rule.apply(chart, grammar, edge))
+    roots = [e for e in chart.select(start=0, end=n, is_complete=True) if _lhs(e) == START]
+    return chart, lexical, roots
+
+
+def _lhs(edge) -> str:
+    return edge.lhs().symbol()
+
+
+class Forest:
+    """Meanings of chart edges, computed on demand with the semantic actions."""
+
+    def __init__(self, chart, lexical: dict, actions: dict[str, Callable], leaf: Callable):
+        self.chart = chart
+        self.lexical = lexical
+        self.actions = actions
+        self.leaf = leaf
+        self.rules = compiled()[1]
+        self.memo: dict[Any, list[Alt]] = {}
+
+    def values(self, edge) -> list[Alt]:
+        key = edge
+        if key in self.memo:
+            return self.memo[key]
+        self.memo[key] = []  # guards against cycles (the grammar has no unary loops)
+        lhs = _lhs(edge)
+        lex = self.lexical.get((edge.start(), edge.end(), lhs))
+        out: list[Alt] = []
+        if lex is not None and all(not isinstance(s, type(edge.lhs())) for s in edge.rhs()):
+            for e in lex:
+                v = self.leaf(e)
+                if v is not None:
+                    corr = ((e.typed, e.text),) if e.typed else ()
+                    out.append(Alt(e.cost, v, corr))
+        else:
+            rule = self.rules[(lhs, tuple(s.symbol() for s in edge.rhs()))]
+            act = self.actions[rule.action]
+            for cpl in self.chart.child_pointer_lists(edge):
+                kids = [self.values(c) for c in cpl]
+                if any(not k for k in kids):
+                    continue
+                for combo in itertools.product(*kids):
+                    result = act(*[a.value for a in combo])
+                    if result is None:
+                        continue
+                    cost = rule.cost + sum(a.cost for a in combo)
+                    corr = tuple(c for a in combo for c in a.corrections)
+                    if isinstance(result, list):
+                        out.extend(Alt(cost + extra, v, corr) for v, extra in result)
+                    else:
+                        out.append(Alt(cost, result, corr))
+        out = _best(out, PER_EDGE)
+        self.memo[key] = out
+        return out
+
+
+def _best(alts: list[Alt], k: int) -> list[Alt]:
+    seen: dict[Any, Alt] = {}
+    for a in sorted(alts, key=lambda a: a.cost):
+        if a.value not in seen:
+            seen[a.value] = a
+    return list(seen.values())[:k]
