@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from karel_nlu.errors import FileError, KarelError
+from karel_nlu.errors import KarelError
 from karel_nlu.paths import worlds_dir
 from karel_nlu.world.formats import load_world, save_world, yaml_world
 from karel_nlu.world.formats.karel_w import dump, load_text
@@ -162,12 +162,9 @@ BAD = [
 
 
 @pytest.mark.parametrize("text, line, problem", BAD, ids=[p for _, _, p in BAD])
-def test_bad_lines_are_reported_at_their_line(text: str, line: int, problem: str) -> None:
-    with pytest.raises(FileError) as err:
-        load_text(text, "bad.w")
-    message = str(err.value)
-    assert message.startswith(f"bad.w:{line}: {problem}")
-    assert "\n" not in message
+def test_bad_lines_are_reported_at_their_line(text: str, line: int, problem: str,
+                                               file_error) -> None:
+    file_error(lambda: load_text(text, "bad.w"), "bad.w", line, problem)
 
 
 def _yaml(things: str, **robot: str) -> str:
