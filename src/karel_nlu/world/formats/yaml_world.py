@@ -17,6 +17,7 @@ Every problem is reported as FILE:LINE: what is wrong.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from karel_nlu import yamlfile
@@ -26,7 +27,7 @@ from karel_nlu.world import physics
 from karel_nlu.world.model import Cell, Heading, Robot, Thing, View, Wall, World
 from karel_nlu.yamlfile import Map, Seq
 
-_TOP_KEYS = {"name", "view", "size", "robot", "walls", "things", "words"}
+_TOP_KEYS = {"name", "view", "size", "robot", "walls", "things", "words", "paint"}
 _ROBOT_KEYS = {"at", "facing", "bag", "holding", "name", "kind", "level"}
 _THING_KEYS = {"id", "type", "color", "colour", "size", "height", "at", "on", "in", "level"}
 _SIZES = {"small", "medium", "large", "tiny", "big", "huge", "little"}
@@ -124,6 +125,8 @@ def load_text(text: str, path: str = "<world>") -> World:
                 raise r.fail(spec.key_line("side"), str(exc)) from None
         walls.add(Wall(cell, side).normal())
 
+    paint = _read_paint(data, r, place)
+
     # ----- things
     things: dict[str, Thing] = {}
     where: dict[str, tuple[str, Any, int]] = {}  # id -> ("at"|"on"|"in", value, line)
@@ -181,6 +184,9 @@ def load_text(text: str, path: str = "<world>") -> World:
     if "at" not in robot_spec:
         raise r.fail(robot_spec.line, "the robot needs 'at'")
     rcell, rlevel = place(robot_spec["at"], robot_spec.key_line("at"), "the robot's place")
+    if Wall(rcell) in walls:
+        raise r.fail(robot_spec.key_line("at"),
+                     f"the robot is inside a wall at {list(robot_spec['at'])}")
     if "level" in robot_spec:
         rlevel = robot_spec["level"]
         if isinstance(rlevel, bool) or not isinstance(rlevel, int) or rlevel < 0:
@@ -261,7 +267,7 @@ def load_text(text: str, path: str = "<world>") -> World:
     world = World(name=name, size=(w, h), robot=robot, things=things,
                   stacks={c: tuple(s) for c, s in stacks.items()},
                   contents={b: tuple(s) for b, s in contents.items()},
-                  walls=frozenset(walls), view=view, words=_read_words(data, r))
+                  walls=frozenset(walls), view=view, words=_read_words(data, r), paint=paint)
     _check_laws(world, where, given_level, r, data)
     return world
 
@@ -286,6 +292,25 @@ def _read_bag(spec: Map, r: _Reader) -> dict[str, int | None]:
             out[kind] = n
         else:
             raise r.fail(line, f"the bag's count of {item} must be a whole number or infinite, not {n!r}")
+    return out
+
+
+def _read_paint(data: Map, r: _Reader,
+                place: Callable[..., tuple[Cell, int]]) -> dict[Cell, str]:
+    """Painted corners, as Stanford Karel's Color lines: [{at: [2, 3], color: red}]."""
+    items = data.get("paint", [])
+    if not isinstance(items, list):
+        raise r.fail(data.key_line("paint"), "paint must be a list like [{at: [2, 3], color: red}]")
+    out: dict[Cell, str] = {}
+    for i, spec in enumerate(items):
+        line = items.item_line(i) if isinstance(items, Seq) else data.key_line("paint")
+        if (not isinstance(spec, Map) or set(spec) != {"at", "color"}
+                or not isinstance(spec["color"], str)):
+            raise r.fail(line, "a painted corner must look like {at: [2, 3], color: red}")
+        cell, _ = place(spec["at"], spec.key_line("at"), "a painted corner")
+        if cell in out:
+            raise r.fail(line, f"{list(spec['at'])} is painted twice")
+        out[cell] = " ".join(spec["color"].lower().split())
     return out
 
 
@@ -375,6 +400,9 @@ def dump(world: World) -> str:
     if world.walls:
         out["walls"] = [{"at": list(w.cell), **({"side": w.side.value} if w.side else {})}
                         for w in sorted(world.walls, key=Wall.sort_key)]
+    if world.paint:
+        out["paint"] = [{"at": list(world.display(c, 0)), "color": color}
+                        for c, color in sorted(world.paint.items())]
     out["things"] = things
     if world.words:
         out["words"] = dict(world.words)
@@ -388,7 +416,7 @@ def _flow_dump(out: dict) -> str:
 
     lines = []
     for key, value in out.items():
-        if key in ("things", "walls"):
+        if key in ("things", "walls", "paint"):
             lines.append(f"{key}:")
             for item in value:
                 lines.append("  - " + yaml.safe_dump(item, default_flow_style=True, sort_keys=False,
