@@ -7,7 +7,7 @@ colors:
   green: {words: [green, lime], style: green, letter: G}
   blue: {words: [blue, "dark blue", navy, "navy blue", "deep blue"], style: blue, letter: B}
   yellow: {words: [yellow, gold, golden], style: yellow, letter: Y}
-  cyan: {words: [cyan, turquoise, "light blue", "sky blue", "sky-blue", "light-blue", aqua, teal, "baby blue"], style: cyan, letter: C}
+  cyan: {words: [cyan, turquoise, "light blue", "sky blue", "blue sky", aqua, teal, "baby blue"], style: cyan, letter: C}
   magenta: {words: [magenta, purple, pink, violet, "light purple", "dark pink", lilac, mauve, fuchsia], style: magenta, letter: M}
   gray: {words: [gray, grey, "light gray", "light grey", "dark gray", "dark grey", silver], style: bright_black, letter: X}
   white: {words: [white], style: white, letter: W}

@@ -8,6 +8,7 @@
 #   thing:  any thing at all ("object", "one")
 #   robot:  the robot itself
 #   speaker: the person typing ("me")
+#   here:   where the robot is now
 nouns:
   corner: {words: [corner], kind: region}
   edge: {words: [edge, border, side, margin, boundary, rim, end, perimeter], kind: region}
@@ -24,6 +25,7 @@ nouns:
   robot: {words: [robot, karel, yourself, you, arm, claw, gripper, hand, "robot arm", "robotic arm"],
           kind: robot}
   speaker: {words: [me, myself, us], kind: speaker}
+  here: {words: [here, "this place", "this spot", "where you are"], kind: here}
 
 # Units of distance, for measures like "two squares to the left".
 units: {words: [square, step, space, cell, tile, block, place, position, unit, spot, column, row, field, time]}

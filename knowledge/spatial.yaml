@@ -87,7 +87,7 @@ relations:
   in: {words: [in, into, inside, within, "inside of", "in to"], concept: in}
   near: {words: [near, "near to", "close to", nearby, "in the vicinity of"], concept: near}
   between: {words: [between, "in between"], concept: between}
-  nearest: {words: ["nearest to", "closest to", "closer to", "nearer to", "closest from", "nearest from",
+  nearest: {words: [nearest, closest, "nearest to", "closest to", "the closest to", "the nearest to", "closer to", "nearer to", "closest from", "nearest from",
                     "most near to", "most close to", "near most to"],
             concept: nearest}
   farthest: {words: ["farthest from", "furthest from", "farthest to", "furthest to", "farther from",
@@ -103,7 +103,7 @@ relations:
   west: {words: [west, "west of", westwards, westward, "to the west of", "to the west"],
          concept: west, direction: true}
   up: {words: [up, upwards, upward], concept: up, direction: true}
-  down: {words: [down, downwards, downward], concept: down, direction: true}
+  down: {words: [down, downwards, downward, "straight down", "below"], concept: down, direction: true}
   from: {words: [from, "off", "off of", "from on top of", "from the top of", "from top of", "from on",
                  "from above", "from within", "from inside", "out of", "from on top", "from off"],
          concept: from}

@@ -63,7 +63,8 @@ verbs:
   pick up: {words: ["pick up"], base: [lift], frame: [object, object goal]}
   # --- what people say to such robots
   take: {words: [take, grab, get, fetch, seize, grasp, grip, snatch, "take up", "take off", "get off",
-                 "pull off", "take away", remove, "pick off", clutch, catch],
+                 "pull off", "take away", remove, "pick off", clutch, catch, "grab hold of",
+                 "take hold of", "get hold of", "pick out"],
          base: [lift], frame: [object, object goal], forms: [took, taken, got, gotten, caught]}
   put: {words: [put, place, set, lay, deposit, leave, stand, rest, "put back", "place back", "set back",
                 insert, land, settle, load, stick, pop],

@@ -65,6 +65,12 @@ positions:
   east: [east, eastern]
   west: [west, western]
 
+# "of", which joins a noun to another: "the corner of the board", "a stack of blocks".
+of: [of]
+
+# Words for a thing with nothing on top of it.
+clear: [clear, free, vacant, exposed, empty, uncovered, unoccupied, available, bare, "free standing"]
+
 # Words for a thing standing alone (not in a stack) or being one of a kind.
 single: [single, individual, lone, alone, isolated, solitary, "on its own", separate, loose, standalone]
 # "another red block": a red block other than the one just spoken of.
@@ -98,6 +104,6 @@ polite: ["can you", "could you", "would you", "will you", "can you please", "cou
 fillers: [just, exactly, carefully, slowly, gently, quickly, directly, immediately, simply, precisely, currently,
           initially, "right now", "for me", "as well", also, again, "once more", still, already, actually,
           only, "if you can", "if possible", "thank you", thanks, please, kindly, safely, completely, fully,
-          "at once", um, uh, er, hmm]
+          "at once", um, uh, er, hmm, almost, roughly, approximately, nearly]
 conjunctions: [and, then, "and then", "after that", afterwards, next, ",", ";", ".", "and also", "followed by",
                "and now", now, "and finally", finally, "after which", ", then", ", and", ". then", "and next"]

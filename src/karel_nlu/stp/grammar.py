@@ -30,7 +30,9 @@ CMD -> POLITE CONJ CMD          : third
 VP -> V                         : vp
 VP -> V OBJ                     : vp_obj
 VP -> V OBJ GOAL                : vp_obj_goal
+VP -> V OBJ CONJ GOAL           : vp_obj_comma_goal
 VP -> V GOAL                    : vp_goal
+VP -> V OF OBJ                  : vp_of_obj 1
 VP -> V GOAL OBJ                : vp_goal_obj 1
 VP -> V PRT                     : vp_prt
 VP -> V PRT OBJ                 : vp_prt_obj
@@ -48,6 +50,7 @@ OBJ -> NP CONJ NP               : obj_and
 NP -> NP0                       : first
 NP -> NP PPM                    : np_rel
 NP -> NP RC                     : np_rel
+NP -> NP OF NP                  : np_of
 NP0 -> DET NOM                  : np_det
 NP0 -> NOM                      : np_bare
 NP0 -> QUANT NOM                : np_quant
@@ -62,10 +65,16 @@ NP0 -> QUANT PRON               : np_quant_pron
 NP0 -> CELL                     : np_cell
 NP0 -> DET N CELL               : np_det_n_cell
 NP0 -> N CELL                   : np_n_cell
+NP0 -> DET POS                  : np_side
+NP0 -> POS                      : np_side_bare 1
+NP0 -> NUM OF NP                : np_num_of
+NP0 -> QUANT OF NP              : np_quant_of
 NOM -> N                        : nom
 NOM -> MODS N                   : nom_mods
 NOM -> MODS ONE                 : nom_mods_one
 NOM -> ONE                      : nom_one
+NOM -> N N                      : nom_compound
+NOM -> MODS N N                 : nom_mods_compound
 MODS -> MOD                     : first
 MODS -> MOD MODS                : mods_join
 MOD -> COLOR                    : mod_color
@@ -78,6 +87,7 @@ MOD -> SUPER                    : mod_super
 MOD -> ORD                      : mod_ord
 MOD -> SINGLE                   : mod_single
 MOD -> OTHER                    : mod_other
+MOD -> CLEAR                    : mod_clear
 CELL -> LP NUM CONJ NUM RP      : cell_paren
 CELL -> LP NUM NUM RP           : cell_paren2
 CELL -> NUM CONJ NUM            : cell_bare 1
@@ -97,6 +107,7 @@ RC -> REL COP PART PPM          : fourth
 RC -> REL HOLD                  : rc_held
 RC -> HOLD                      : rc_held
 RC -> REL COP HOLD              : rc_held
+RC -> CONJ RC                   : rc_comma
 
 # --- destinations, directions and measures
 GOAL -> PP                      : first

@@ -15,6 +15,7 @@ Grammar categories:
   P relation with a landmark           DIR direction   TO "to"   FROM "from"
   REL relative    COP copula           PART participle HOLD "you are holding"
   POLITE          CONJ                 LP RP parentheses
+  OF "of"         CLEAR nothing on top
 """
 
 from __future__ import annotations
@@ -249,7 +250,7 @@ def _add_nouns(lex: Lexicon, kb: KnowledgeBase) -> None:
                 lex.add(p, Sense("N", n, plural=True))
     data, c = _section(kb, "nouns")
     nouns = c.mapping(data, 1, "'nouns'")
-    kinds = {"region", "cell", "board", "group", "thing", "robot", "speaker"}
+    kinds = {"region", "cell", "board", "group", "thing", "robot", "speaker", "here"}
     for name, spec in nouns.items():
         what = f"noun '{name}'"
         spec = c.mapping(spec, nouns.key_line(name), what)
@@ -260,7 +261,7 @@ def _add_nouns(lex: Lexicon, kb: KnowledgeBase) -> None:
         n = Noun(kind=kind, noun=name)
         for w in _words(c, spec.get("words", [name]), spec.key_line("words"), f"'words' of {what}"):
             lex.add(w, Sense("N", n))
-            if kind not in ("robot", "speaker"):
+            if kind not in ("robot", "speaker", "here"):
                 for p in plural_forms(w):
                     lex.add(p, Sense("N", n, plural=True))
     data, c = _section(kb, "units")
@@ -321,7 +322,7 @@ def _add_function_words(lex: Lexicon, kb: KnowledgeBase) -> None:
         lex.superlatives[name] = c.text(spec, "concept", name) or name
         for w in _words(c, spec.get("words"), spec.key_line("words"), f"'words' of superlative '{name}'"):
             lex.add(w, Sense("SUPER", name))
-    for section, cat in (("single", "SINGLE"), ("other", "OTHER"), ("relative", "REL"), ("copula", "COP"),
+    for section, cat in (("single", "SINGLE"), ("other", "OTHER"), ("of", "OF"), ("clear", "CLEAR"), ("relative", "REL"), ("copula", "COP"),
                          ("participles", "PART"), ("holding", "HOLD"), ("polite", "POLITE"),
                          ("conjunctions", "CONJ")):
         _simple_list(lex, kb, section, cat)

@@ -24,11 +24,23 @@ PER_EDGE = 24  # meanings kept per chart edge (cheapest first)
 
 @dataclass(frozen=True)
 class Alt:
-    """One meaning of a chart edge, with what it cost to get it."""
+    """One meaning of a chart edge, with what it cost to get it and how it
+    was built (for drawing the parse tree)."""
 
     cost: int
     value: Any
     corrections: tuple[tuple[str, str], ...] = ()
+    label: str = ""
+    kids: tuple["Alt", ...] = ()
+    words: tuple[str, ...] = ()
+
+    def tree(self):
+        """This reading as an nltk.Tree."""
+        from nltk.tree import Tree
+
+        if not self.kids:
+            return Tree(self.label, [" ".join(self.words)])
+        return Tree(self.label, [k.tree() for k in self.kids])
 
 
 def build_chart(lat: Lattice):
@@ -86,7 +98,7 @@ class Forest:
                 v = self.leaf(e)
                 if v is not None:
                     corr = ((e.typed, e.text),) if e.typed else ()
-                    out.append(Alt(e.cost, v, corr))
+                    out.append(Alt(e.cost, v, corr, lhs, (), (e.text,)))
         else:
             rule = self.rules[(lhs, tuple(s.symbol() for s in edge.rhs()))]
             act = self.actions[rule.action]
@@ -101,9 +113,9 @@ class Forest:
                     cost = rule.cost + sum(a.cost for a in combo)
                     corr = tuple(c for a in combo for c in a.corrections)
                     if isinstance(result, list):
-                        out.extend(Alt(cost + extra, v, corr) for v, extra in result)
+                        out.extend(Alt(cost + extra, v, corr, lhs, combo) for v, extra in result)
                     else:
-                        out.append(Alt(cost, result, corr))
+                        out.append(Alt(cost, result, corr, lhs, combo))
         out = _best(out, PER_EDGE)
         self.memo[key] = out
         return out

@@ -81,6 +81,7 @@ class Entity:
     pronoun: str | None = None  # it / them / that / one
     plural: bool = False
     single: bool = False  # standing alone, not in a stack
+    clear: bool = False  # nothing on top of it
     other: bool = False  # "the other block", "another block"
     held: bool = False  # "the one you are holding"
     cell: Cell | None = None  # "(5, 2)"
@@ -113,6 +114,8 @@ class Entity:
             words.append(self.superlative)
         if self.single:
             words.append("single")
+        if self.clear:
+            words.append("clear")
         words.extend(self.positions)
         if self.size:
             words.append(self.size)

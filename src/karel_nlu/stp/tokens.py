@@ -104,7 +104,8 @@ def words(text: str) -> list[Word]:
     t = unicodedata.normalize("NFKD", text)
     t = "".join(ch for ch in t if not unicodedata.combining(ch)).lower()
     t = t.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"').replace("\u201d", '"')
-    t = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", t)  # sky-blue -> sky blue
+    t = re.sub(r"(?<=[a-z])\s*-\s*(?=[a-z])", " ", t)  # sky-blue, green -blue -> sky blue
+    t = re.sub(r"(?<![a-z0-9])-(?=[a-z])", " ", t)
     t = re.sub(r"\.{2,}", " . ", t)  # "..move" -> ". move"
     t = re.sub(r"([(),;:!?\"\[\]{}])", r" \1 ", t)
     t = re.sub(r"(?<=\d)\.(?=\s|$)", " . ", t)
@@ -178,9 +179,12 @@ class Speller:
         if len(word) < 2 or not word[0].isalpha():
             return []
         limit = 1 if len(word) < 6 else 2
+        swapped = word[1] + word[0] + word[2:]
+        if len(word) > 2 and swapped in self.vocab:
+            return [swapped]  # "hte" -> "the": the one slip that changes the first letter
         scored = []
         for w in self.by_letter.get(word[0], ()):
-            if (len(w) < 3) != (len(word) < 3):
+            if len(word) < 3 and len(w) > 3 or len(word) >= 3 and len(w) < 3:
                 continue
             d = edit_distance(word, w, limit)
             if d <= limit:

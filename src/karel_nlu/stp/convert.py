@@ -1,0 +1,177 @@
+"""The STP entry point: a sentence in, ranked readings (lists of
+predicates) out, with the corrections and skips each reading needed.
+
+Robustness by budget (DESIGN.md): every word first counts as typed; a
+misspelt word may be read as a known word at cost 1 (always reported); if no
+reading exists, one word at a time may be skipped at cost 1, then two. The
+cheapest readings win; ties stay, for the world to decide.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field, replace
+
+from karel_nlu.errors import KarelError
+from karel_nlu.stp.lexicon import Lexicon, lexicon
+from karel_nlu.stp.parser import Alt, Forest, build_chart
+from karel_nlu.stp.predicate import Entity, Predicate, Relation
+from karel_nlu.stp.semantics import Actions, Sequence, leaf
+from karel_nlu.stp.tokens import InputError, Lattice, UnknownWord, Word, lattice, speller, words
+
+MAX_READINGS = 40
+MAX_SKIPS = 2
+
+
+class NotUnderstood(KarelError):
+    kind = "ungrammatical"
+
+
+@dataclass(frozen=True)
+class Reading:
+    predicates: tuple[Predicate, ...]
+    cost: int = 0
+    corrections: tuple[tuple[str, str], ...] = ()  # (typed, read as)
+    skipped: tuple[str, ...] = ()
+    alt: Alt | None = field(default=None, compare=False, repr=False)
+
+    def text(self) -> str:
+        return "; ".join(p.text(inferred=False) for p in self.predicates)
+
+
+@dataclass(frozen=True)
+class Conversion:
+    text: str
+    words: tuple[str, ...]
+    readings: tuple[Reading, ...] = ()
+    ignored: tuple[str, ...] = ()
+    error: KarelError | None = None
+
+    @property
+    def best(self) -> Reading | None:
+        return self.readings[0] if self.readings else None
+
+    @property
+    def corrections(self) -> tuple[tuple[str, str], ...]:
+        best = self.best
+        return best.corrections if best else ()
+
+
+def _parse(lat: Lattice, lex: Lexicon) -> list[Alt]:
+    if not lat.words:
+        return []
+    chart, lexical, roots = build_chart(lat)
+    if not roots:
+        return []
+    forest = Forest(chart, lexical, Actions(lex).table(), leaf)
+    alts: list[Alt] = []
+    for r in roots:
+        alts.extend(forest.values(r))
+    return sorted(alts, key=lambda a: a.cost)
+
+
+def _readings(alts: list[Alt], skipped: tuple[str, ...], extra: int) -> list[Reading]:
+    out = []
+    for a in alts:
+        seq: Sequence = a.value
+        preds = resolve_one(seq.predicates)
+        out.append(Reading(preds, a.cost + extra, a.corrections, skipped, a))
+    return out
+
+
+def convert(text: str, lex: Lexicon | None = None) -> Conversion:
+    """Every reading of `text`, cheapest first; or an error saying why none."""
+    lex = lex or lexicon()
+    try:
+        ws = words(text)
+    except InputError as exc:
+        return Conversion(text, (), error=exc)
+    shown = tuple(w.text if w.value is None else str(w.value) for w in ws)
+    lat = lattice(ws, lex)
+    if lat.unknown:
+        word = lat.unknown[0]
+        return Conversion(text, shown, ignored=lat.ignored,
+                          error=UnknownWord(word, speller(lex).nearest(word)))
+    if not lat.words:
+        return Conversion(text, shown, ignored=lat.ignored,
+                          error=InputError("There is no instruction there, only words I ignore "
+                                           f"({', '.join(lat.ignored)})."))
+    readings = _readings(_parse(lat, lex), (), 0)
+    skips = 0
+    while not readings and skips < MAX_SKIPS and len(lat.words) > 2:
+        skips += 1
+        readings = _skipping(lat.words, skips, lex)
+    if not readings:
+        return Conversion(text, shown, ignored=lat.ignored, error=_why_not(lat, lex))
+    readings = _dedupe(readings)[:MAX_READINGS]
+    return Conversion(text, shown, tuple(readings), lat.ignored)
+
+
+def _skipping(kept: tuple[Word, ...], n: int, lex: Lexicon) -> list[Reading]:
+    """Readings with n words left out (each costs 1): the budget's last resort."""
+    out: list[Reading] = []
+    if n > 1 and len(kept) > 14:
+        return out  # pairs of skips in a long sentence cost more than they find
+    for drop in itertools.combinations(range(len(kept)), n):
+        rest = [w for i, w in enumerate(kept) if i not in drop]
+        lat = lattice(rest, lex)
+        if lat.unknown or not lat.words:
+            continue
+        skipped = tuple(kept[i].text for i in drop)
+        out.extend(_readings(_parse(lat, lex), skipped, n))
+    return sorted(out, key=lambda r: r.cost)
+
+
+def _dedupe(readings: list[Reading]) -> list[Reading]:
+    seen = {}
+    for r in sorted(readings, key=lambda r: r.cost):
+        if r.predicates not in seen:
+            seen[r.predicates] = r
+    return list(seen.values())
+
+
+def _why_not(lat: Lattice, lex: Lexicon) -> NotUnderstood:
+    """Say which part made sense, so the person knows what to rephrase."""
+    text = " ".join(w.text if w.value is None else str(w.value) for w in lat.words)
+    best_prefix = 0
+    for j in range(len(lat.words) - 1, 0, -1):
+        sub = lattice(list(lat.words[:j]), lex)
+        if _parse(sub, lex):
+            best_prefix = j
+            break
+    if best_prefix:
+        head = " ".join(w.text for w in lat.words[:best_prefix])
+        rest = " ".join(w.text for w in lat.words[best_prefix:])
+        return NotUnderstood(f"I understood '{head}' but not what follows: '{rest}'.")
+    return NotUnderstood(f"I could not make sense of '{text}' as an instruction or a question.")
+
+
+def resolve_one(preds: tuple[Predicate, ...]) -> tuple[Predicate, ...]:
+    """'one' takes the kind of the last thing named before it ("put the red
+    brick on the yellow one"); within a sentence that is grammar's business.
+    Across sentences the PTR's discourse memory does it."""
+    last: list[str] = []
+
+    def fix(e: Entity | None) -> Entity | None:
+        if e is None:
+            return None
+        rels = tuple(replace(r, landmarks=tuple(fix_any(x) for x in r.landmarks)) for r in e.relations)
+        e = replace(e, relations=rels)
+        if e.pronoun == "one" and e.kind == "thing" and last:
+            e = replace(e, kind=last[-1], noun=last[-1])
+        elif e.kind not in ("thing", "robot", "speaker", "conj", "cell", "region", "board", "group"):
+            last.append(e.kind)
+        return e
+
+    def fix_any(x):
+        return fix(x) if isinstance(x, Entity) else fix_pred(x)
+
+    def fix_pred(p: Predicate) -> Predicate:
+        obj = fix(p.object)
+        goal = fix_pred(p.goal) if isinstance(p.goal, Predicate) else fix(p.goal)
+        return replace(p, object=obj, goal=goal)
+
+    return tuple(fix_pred(p) for p in preds)
+
+
+__all__ = ["Conversion", "NotUnderstood", "Reading", "Relation", "convert"]
