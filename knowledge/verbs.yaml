@@ -68,13 +68,13 @@ verbs:
          base: [lift], frame: [object, object goal], forms: [took, taken, got, gotten, caught]}
   put: {words: [put, place, set, lay, deposit, leave, stand, rest, "put back", "place back", "set back",
                 insert, land, settle, load, stick, pop],
-        base: [put], frame: [object goal, object], forms: [laid, stood, stuck]}
+        base: [put], frame: [object goal], forms: [laid, stood, stuck]}
   put down: {words: ["put down", "set down", "lay down", "place down", "leave down", "lower down"],
              base: [put], frame: [object, object goal], goal: down}
   drop: {words: [drop, release, "let go of", "let go", dump, "drop off", unload],
          base: [drop], frame: [object, object goal, none], forms: [dropped]}
   lower: {words: [lower], base: [drop], frame: [object, object goal]}
-  stack: {words: [stack, pile, heap, "stack up", "pile up"], base: [put], frame: [object goal, object]}
+  stack: {words: [stack, pile, heap, "stack up", "pile up"], base: [put], frame: [object goal]}
   bring: {words: [bring, "bring back"], base: [move], frame: [object goal, object], goal: robot,
           forms: [brought]}
   give: {words: [give, hand, pass], base: [move], frame: [object goal, object], goal: robot, forms: [gave, given]}

@@ -1,0 +1,286 @@
+"""One instruction, end to end: STP readings -> groundings -> goals ->
+plans -> the new world, with the trace of the paper's Figure 4.
+
+Every reading is tried in the world. Readings whose descriptions match
+nothing, that break a physical law or that cannot be planned are dropped;
+the rest are ranked: fewest repairs (corrections, skips), then readings
+that do something over those that find nothing to do, then the shortest
+plan. A description that fits several things under "the" becomes a
+clarifying question, unless questions are off (scripts, benchmarks), where
+the option with the simplest plan is taken.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from karel_nlu.errors import KarelError
+from karel_nlu.ptr import planner, schemas
+from karel_nlu.ptr.goals import Created, Placed, RobotAt
+from karel_nlu.ptr.memory import Memory
+from karel_nlu.ptr.planner import NoPlan, Plan
+from karel_nlu.ptr.referents import Ambiguous, Context, GroundingError
+from karel_nlu.stp.convert import Conversion, Reading, convert
+from karel_nlu.stp.lexicon import Lexicon, lexicon
+from karel_nlu.stp.predicate import Entity, Predicate, infer
+from karel_nlu.world.actions import ActionError
+from karel_nlu.world.model import World
+
+
+@dataclass(frozen=True)
+class TraceEvent:
+    stage: str  # stp / ptr / plan
+    message: str
+    data: Any = None
+
+
+@dataclass
+class Done:
+    """One predicate carried out."""
+
+    predicate: Predicate
+    plan: Plan
+    intent: schemas.Intent
+    world_before: World
+    world_after: World
+    reference: tuple[int, int] | None = None
+    exact: tuple[int, int] | None = None
+    displacement: tuple[int, int] | None = None
+
+
+@dataclass
+class Outcome:
+    status: str  # done / clarify / error / answer
+    message: str
+    world: World
+    memory: Memory
+    conversion: Conversion | None = None
+    reading: Reading | None = None
+    done: list[Done] = field(default_factory=list)
+    trace: list[TraceEvent] = field(default_factory=list)
+    error: KarelError | None = None
+    question: Ambiguous | None = None
+    guesses: list[str] = field(default_factory=list)
+
+    @property
+    def actions(self):
+        return [a for d in self.done for a in d.plan.actions]
+
+    @property
+    def predicates(self) -> list[Predicate]:
+        return [d.predicate for d in self.done]
+
+
+@dataclass
+class _Attempt:
+    reading: Reading
+    done: list[Done] = field(default_factory=list)
+    world: World | None = None
+    memory: Memory | None = None
+    error: KarelError | None = None
+    guesses: list[str] = field(default_factory=list)
+
+    @property
+    def length(self) -> int:
+        return sum(len(d.plan) for d in self.done)
+
+    @property
+    def idle(self) -> bool:
+        return self.length == 0
+
+
+def _try(reading: Reading, world: World, memory: Memory, lex: Lexicon, ask: bool,
+         choices: dict) -> _Attempt:
+    att = _Attempt(reading)
+    w, mem = world, memory
+    for pred in reading.predicates:
+        p = infer(pred)
+        ctx = Context(w, mem, choices=choices)
+        try:
+            intent = schemas.build(p, ctx, lex)
+            if not ask:
+                pass
+            plan = planner.plan(w, intent.goal)
+        except Ambiguous as exc:
+            if not ask and exc.options:
+                # No questions: take the option whose plan is simplest.
+                best = _best_choice(reading, exc, w, mem, lex, choices)
+                if best is not None:
+                    return best
+            att.error = exc
+            return att
+        except (GroundingError, NoPlan, ActionError, KarelError) as exc:
+            att.error = exc
+            return att
+        d = Done(p, plan, intent, w, plan.world)
+        _destination(d)
+        att.done.append(d)
+        mentions = list(dict.fromkeys(intent.mentions + [m for s in plan.steps for m in s.moved]))
+        moved_last = [m for s in plan.steps for m in s.moved]
+        w = plan.world
+        mem = mem.mention([m for m in intent.mentions if m in w.things], intent.kind)
+        if moved_last and moved_last[-1] in w.things:
+            mem = mem.mention([moved_last[-1]])
+        for tid in mentions:
+            if tid not in w.things:
+                mem = mem.forget(tid)
+        att.guesses.extend(ctx.guesses)
+    att.world, att.memory = w, mem
+    return att
+
+
+def _best_choice(reading: Reading, exc: Ambiguous, world: World, memory: Memory, lex: Lexicon,
+                 choices: dict) -> _Attempt | None:
+    best = None
+    for option in exc.options[:12]:
+        att = _try(reading, world, memory, lex, False, {**choices, exc.entity: option})
+        if att.error is None and (best is None or att.length < best.length):
+            best = att
+    return best
+
+
+def _destination(d: Done) -> None:
+    """Figure 4's reference point, exact destination and displacement, from
+    the first literal that puts something (or the robot) somewhere."""
+    conj = next((o for o in d.intent.goal.options if _plan_matches(d, o)), d.intent.goal.options[0])
+    for lit in conj:
+        target = getattr(lit, "target", None)
+        if isinstance(lit, (Placed, Created, RobotAt)) and target is not None:
+            d.reference, d.exact = target.reference, target.exact
+            w = d.world_before
+            start = w.display(w.robot.cell, w.robot.level)
+            d.displacement = (d.exact[0] - start[0], d.exact[1] - start[1])
+            return
+
+
+def _plan_matches(d: Done, option) -> bool:
+    w = d.world_after
+    for lit in option:
+        if isinstance(lit, Placed):
+            if lit.thing not in w.things or w.is_held(lit.thing) != lit.keep_holding:
+                return False
+            if not lit.keep_holding and w.cell_of(lit.thing) != lit.target.cell:
+                return False
+        elif isinstance(lit, RobotAt) and w.robot.cell != lit.cell:
+            return False
+        elif isinstance(lit, Created):
+            if not any(w.cell_of(t) == lit.target.cell for t in w.things if w.things[t].type == lit.item):
+                return False
+    return True
+
+
+def _rank(att: _Attempt) -> tuple:
+    return (att.reading.cost, att.idle, att.length)
+
+
+_ERROR_ORDER = {"ambiguous": 0, "impossible": 1, "no_plan": 2, "action": 3, "no_referent": 4, "incomplete": 5}
+
+
+def execute(text: str | Conversion, world: World, memory: Memory | None = None, *, ask: bool = True,
+            choices: dict | None = None, lex: Lexicon | None = None) -> Outcome:
+    """Understand and carry out one line. The given world is never changed:
+    the outcome carries the new one (all or nothing)."""
+    lex = lex or lexicon()
+    memory = memory or Memory()
+    conv = text if isinstance(text, Conversion) else convert(text, lex)
+    trace = [TraceEvent("stp", f"Sentence sent to STP: {conv.text.strip()}")]
+    if conv.error:
+        return Outcome("error", conv.error.message, world, memory, conv, trace=trace, error=conv.error)
+    attempts = [_try(r, world, memory, lex, ask, choices or {}) for r in conv.readings]
+    good = [a for a in attempts if a.error is None]
+    if good:
+        best = min(good, key=_rank)
+        # A cheaper reading that only failed for want of a choice asks first.
+        cheaper = [a for a in attempts if a.error is not None and isinstance(a.error, Ambiguous)
+                   and a.reading.cost < best.reading.cost]
+        if ask and cheaper:
+            return _clarify(conv, cheaper[0], world, memory, trace)
+        return _success(conv, best, world, trace)
+    failed = sorted(attempts, key=lambda a: (a.reading.cost, _ERROR_ORDER.get(a.error.kind, 9)))
+    first = failed[0]
+    if ask and isinstance(first.error, Ambiguous):
+        return _clarify(conv, first, world, memory, trace)
+    trace.extend(_reading_trace(first.reading, lex))
+    return Outcome("error", first.error.message, world, memory, conv, first.reading, trace=trace,
+                   error=first.error)
+
+
+def _clarify(conv: Conversion, att: _Attempt, world: World, memory: Memory, trace: list) -> Outcome:
+    exc: Ambiguous = att.error  # type: ignore[assignment]
+    return Outcome("clarify", exc.message, world, memory, conv, att.reading, trace=trace, error=exc,
+                   question=exc)
+
+
+def _success(conv: Conversion, att: _Attempt, world: World, trace: list) -> Outcome:
+    lex = lexicon()
+    trace.extend(_reading_trace(att.reading, lex))
+    for d in att.done:
+        trace.extend(_done_trace(d))
+    nothing = [d.intent.nothing_to_do for d in att.done if d.intent.nothing_to_do and not d.plan.steps]
+    message = nothing[0] if nothing and len(att.done) == 1 else _summary(att)
+    return Outcome("done", message, att.world, att.memory, conv, att.reading, att.done, trace,
+                   guesses=att.guesses)
+
+
+def _reading_trace(reading: Reading, lex: Lexicon) -> list[TraceEvent]:
+    out = []
+    for typed, read in reading.corrections:
+        out.append(TraceEvent("stp", f"I read '{typed}' as '{read}'.", {"typed": typed, "read_as": read}))
+    for s in reading.skipped:
+        out.append(TraceEvent("stp", f"I left out the word '{s}' to make sense of the sentence.", {"skipped": s}))
+    for p in reading.predicates:
+        if p.is_atomic:
+            out.append(TraceEvent("stp", f"{p.verb} is an atomic verb"))
+        else:
+            out.append(TraceEvent("stp", f"{p.word or p.verb} is not atomic: {' + '.join(p.base)}"))
+        out.append(TraceEvent("stp", f"The predicate output is: {p.text(inferred=False)}", p))
+    return out
+
+
+def _done_trace(d: Done) -> list[TraceEvent]:
+    out = [TraceEvent("ptr", f"Sentence sent to PTR: {d.predicate.text()}", d.predicate)]
+    if d.reference is not None:
+        out.append(TraceEvent("ptr", f"The destination reference is at: [{d.reference[0]}, {d.reference[1]}]",
+                              d.reference))
+        out.append(TraceEvent("ptr", f"The exact destination is at: [{d.exact[0]}, {d.exact[1]}]", d.exact))
+        out.append(TraceEvent("ptr", f"The displacement required is: ({d.displacement[0]}, {d.displacement[1]})",
+                              d.displacement))
+    acts = d.plan.actions
+    out.append(TraceEvent("plan", f"Plan ({len(acts)} step{'s' if len(acts) != 1 else ''}): {compress(acts)}",
+                          [str(a) for a in acts]))
+    for s in d.plan.steps:
+        if s.reason:
+            out.append(TraceEvent("plan", f"  {s.text}, {s.reason}", s.text))
+    return out
+
+
+def compress(actions) -> str:
+    """"move, move, move" -> "move x3": plans read better in runs."""
+    if not actions:
+        return "nothing to do"
+    out, prev, n = [], None, 0
+    for a in map(str, actions):
+        if a == prev:
+            n += 1
+            continue
+        if prev is not None:
+            out.append(prev if n == 1 else f"{prev} x{n}")
+        prev, n = a, 1
+    out.append(prev if n == 1 else f"{prev} x{n}")
+    return ", ".join(out)
+
+
+def _summary(att: _Attempt) -> str:
+    parts = []
+    for d in att.done:
+        texts = [s.text for s in d.plan.steps if not s.reason and s.text]
+        if texts:
+            parts.append(", then ".join(texts))
+    if not parts:
+        return "Done: nothing needed doing."
+    s = "; ".join(parts)
+    return "I " + s + "."
+
+
+_ = Entity

@@ -1,0 +1,455 @@
+"""From goals to Karel's primitive actions.
+
+Paths are shortest in primitive actions (moves and turns), found by A*
+over (cell, level, heading) around walls and, in a side view, over solid
+things. On top of paths, macros do what a person takes for granted: to
+take a block with another on top, first move the top one somewhere
+sensible; to put something on a covered block, clear it first; to take
+something while holding another, put that down first. Each macro is a
+`Step` with a reason, so "why did you move the green block?" has an
+answer. Of the alternatives of a goal the planner keeps the cheapest plan.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import time
+from dataclasses import dataclass, field
+
+from karel_nlu.errors import KarelError
+from karel_nlu.ptr import spatial
+from karel_nlu.ptr.goals import (Conjunction, Created, Facing, Goal, Grasped, Holding, InBag, Literal,
+                                 Placed, Released, RobotAt)
+from karel_nlu.ptr.spatial import Target
+from karel_nlu.world import actions as A
+from karel_nlu.world import physics
+from karel_nlu.world.actions import Action, ActionError
+from karel_nlu.world.model import Cell, Heading, View, World
+
+BUDGET_SECONDS = 2.0
+
+
+class NoPlan(KarelError):
+    kind = "no_plan"
+
+
+@dataclass(frozen=True)
+class Step:
+    """A part of a plan that a person would name: "take the red block"."""
+
+    text: str
+    actions: tuple[Action, ...]
+    reason: str | None = None  # "to clear the red block so that I could pick it up"
+    moved: tuple[str, ...] = ()  # things this step moved
+
+
+@dataclass
+class Plan:
+    steps: list[Step] = field(default_factory=list)
+    world: World | None = None  # the world after the plan
+
+    @property
+    def actions(self) -> list[Action]:
+        return [a for s in self.steps for a in s.actions]
+
+    def __len__(self) -> int:
+        return sum(len(s.actions) for s in self.steps)
+
+
+class _Deadline:
+    def __init__(self, seconds: float):
+        self.end = time.perf_counter() + seconds
+
+    def check(self) -> None:
+        if time.perf_counter() > self.end:
+            raise NoPlan("I could not find a plan in time; the world may be too large or too "
+                         "closed in for this.")
+
+
+# ----- paths ---------------------------------------------------------------------
+def _mover(world: World):
+    """A fast test of whether the robot may step from one state to the next."""
+    side = world.view is View.SIDE
+    if side:
+        solid = set()
+        for cell, stack in world.stacks.items():
+            for tid in stack:
+                t = world.things[tid]
+                if physics.blocks_path(t, world):
+                    lv = world.level_of(tid)
+                    solid.update((cell[0], lv + k) for k in range(t.height))
+        w, h = world.width, world.levels
+
+        def ok(x: int, y: int, nx: int, ny: int) -> bool:
+            return 1 <= nx <= w and 0 <= ny < h and (nx, ny) not in solid
+        return ok
+    walls = world.walls
+    w, d = world.width, world.depth
+    if not walls:
+        def ok_open(x: int, y: int, nx: int, ny: int) -> bool:
+            return 1 <= nx <= w and 1 <= ny <= d
+        return ok_open
+
+    def ok_walls(x: int, y: int, nx: int, ny: int) -> bool:
+        return 1 <= nx <= w and 1 <= ny <= d and not world.wall_between((x, y), (nx, ny))
+    return ok_walls
+
+
+_DELTA = {h: h.delta for h in Heading}
+
+
+def path(world: World, goal_cell: Cell, goal_level: int | None, deadline: _Deadline | None = None,
+         facing: Heading | None = None) -> list[Action]:
+    """The fewest primitives that bring the robot to goal_cell (and, in a side
+    view, goal_level). Raises NoPlan when walls or things make it unreachable."""
+    r = world.robot
+    side = world.view is View.SIDE
+    sx, sy = (r.cell[0], r.level) if side else r.cell
+    gx, gy = (goal_cell[0], goal_level if goal_level is not None else r.level) if side else goal_cell
+    start = (sx, sy, r.facing)
+    if (sx, sy) == (gx, gy) and (facing is None or facing == r.facing):
+        return []
+    ok = _mover(world)
+
+    def h(x: int, y: int, hd: Heading) -> int:
+        dx, dy = gx - x, gy - y
+        turns = 0
+        if dx and dy:
+            turns = 1
+        elif dx or dy:
+            want = (1 if dx > 0 else -1 if dx < 0 else 0, 1 if dy > 0 else -1 if dy < 0 else 0)
+            d = _DELTA[hd]
+            turns = 0 if d == want else (2 if d == (-want[0], -want[1]) else 1)
+        return abs(dx) + abs(dy) + turns
+
+    counter = itertools.count()
+    frontier = [(h(*start), 0, next(counter), start)]
+    came: dict = {start: None}
+    cost = {start: 0}
+    n = 0
+    while frontier:
+        _, g, _, state = heapq.heappop(frontier)
+        if g > cost.get(state, 1 << 30):
+            continue
+        x, y, hd = state
+        if (x, y) == (gx, gy) and (facing is None or hd == facing):
+            return _unwind(came, state)
+        n += 1
+        if deadline and n % 4096 == 0:
+            deadline.check()
+        dx, dy = _DELTA[hd]
+        nxt = []
+        if ok(x, y, x + dx, y + dy):
+            nxt.append(((x + dx, y + dy, hd), A.MOVE))
+        nxt.append(((x, y, hd.left), A.TURN_LEFT))
+        nxt.append(((x, y, hd.right), A.TURN_RIGHT))
+        for s2, act in nxt:
+            g2 = g + 1
+            if g2 < cost.get(s2, 1 << 30):
+                cost[s2] = g2
+                came[s2] = (state, act)
+                heapq.heappush(frontier, (g2 + h(*s2), g2, next(counter), s2))
+    where = world.display(goal_cell, goal_level or 0)
+    raise NoPlan(f"I can't get to ({where[0]}, {where[1]}): the way there is blocked.")
+
+
+def _unwind(came: dict, state) -> list[Action]:
+    out = []
+    while came[state] is not None:
+        state, act = came[state]
+        out.append(act)
+    out.reverse()
+    return out
+
+
+# ----- the planning state ------------------------------------------------------------
+class _Planner:
+    def __init__(self, world: World, deadline: _Deadline):
+        self.world = world
+        self.steps: list[Step] = []
+        self.deadline = deadline
+
+    def run(self, acts: list[Action], text: str, reason: str | None = None, moved: tuple[str, ...] = ()):
+        w = self.world
+        for a in acts:
+            w = A.apply(w, a)
+        self.world = w
+        self.steps.append(Step(text, tuple(acts), reason, moved))
+
+    def name(self, tid: str) -> str:
+        from karel_nlu.ptr.describe import describe
+
+        return describe(self.world, tid)
+
+    # --- getting to a stack -------------------------------------------------------
+    def go_to_column(self, cell: Cell) -> list[Action]:
+        """Path to where the robot reaches the top of the stack at cell."""
+        level = self.world.height_at(cell) if self.world.view is View.SIDE else None
+        if self.world.view is View.SIDE and self.world.robot.cell == cell:
+            top = self.world.top(cell)
+            if top is not None and self.world.robot.level == self.world.level_of(top):
+                return []
+        return path(self.world, cell, level, self.deadline)
+
+    # --- macros ---------------------------------------------------------------
+    def free_gripper(self, purpose: str) -> None:
+        held = self.world.robot.holding
+        if held is None:
+            return
+        spot = self.aside_spot(held, avoid=set())
+        name = self.name(held)
+        acts = self.go_to_column(spot) + [A.RELEASE]
+        self.run(acts, f"put {name} down at {self.cell_text(spot)}", f"to free my gripper {purpose}", (held,))
+
+    def clear(self, tid: str, purpose: str, avoid: set[Cell]) -> None:
+        """Move whatever is on top of tid somewhere sensible."""
+        while True:
+            above = self.world.above(tid)
+            if above is None:
+                return
+            top = self.world.top(self.world.cell_of(tid))
+            self.deadline.check()
+            self.free_gripper(f"before clearing {self.name(tid)}")
+            spot = self.aside_spot(top, avoid | {self.world.cell_of(tid)})
+            name = self.name(top)
+            acts = self.go_to_column(self.world.cell_of(top)) + [A.GRAB]
+            self.run(acts, f"took {name}", f"to clear {self.name(tid)} {purpose}", (top,))
+            acts = self.go_to_column(spot) + [A.RELEASE]
+            self.run(acts, f"put {name} down at {self.cell_text(spot)}",
+                     f"to clear {self.name(tid)} {purpose}", (top,))
+
+    def take(self, tid: str, purpose: str = "so that I could pick it up", avoid: set[Cell] = frozenset(),
+             bag: bool = False) -> None:
+        """Get tid into the gripper, or into the bag (bag=True, countable items)."""
+        w = self.world
+        if w.robot.holding == tid:
+            return
+        t = w.things[tid]
+        why = physics.pick_problem(t)
+        if why:
+            raise NoPlan(f"I can't: {why}.")
+        box = w.container_of(tid)
+        if box is not None and w.above(box) is not None:
+            self.clear(box, "so that I could reach inside it", set(avoid))
+        if box is None:
+            self.clear(tid, purpose, set(avoid))
+        countable = bag and physics.is_countable(t.type)
+        if not countable:
+            self.free_gripper(f"to take {self.name(tid)}")
+        name = self.name(tid)
+        cell = self.world.cell_of(tid)
+        inside = box is not None
+        acts = self.go_to_column(cell)
+        if countable:
+            acts = acts + [Action("pick", t.type, inside=inside)]
+        else:
+            acts = acts + [Action("grab", inside=inside)]
+        self.run(acts, f"picked up {name}" if countable else f"took {name}", moved=(tid,))
+
+    def place_held(self, target: Target) -> None:
+        held = self.world.robot.holding
+        assert held is not None
+        t = self.world.things[held]
+        self._check_target(t, target)
+        name = self.name(held)
+        acts = self.go_to_column(target.cell) + [Action("release", inside=target.into is not None)]
+        self.run(acts, f"put {name} {self.target_text(target)}", moved=(held,))
+
+    def put_item(self, item: str, target: Target) -> None:
+        t = physics.kind(item)
+        probe = self.world.things.get("__probe__")
+        assert probe is None
+        from karel_nlu.world.model import Thing
+
+        self._check_target(Thing("__new__", item, None, None, t.height), target)
+        acts = self.go_to_column(target.cell) + [Action("put", item, inside=target.into is not None)]
+        self.run(acts, f"put a {item} {self.target_text(target)}")
+
+    def _check_target(self, t, target: Target) -> None:
+        w = self.world
+        if target.into:
+            why = physics.contain_problem(w, w.things[target.into], t)
+            if why:
+                raise NoPlan(f"I can't: {why}.")
+            return
+        if target.onto is not None:
+            if target.onto == t.id:
+                raise NoPlan("I can't put something on top of itself.")
+            top = w.top(w.cell_of(target.onto))
+            if top != target.onto:
+                raise NoPlan(f"{self.name(target.onto)} is not clear")
+        top = w.top(target.cell)
+        below = w.things[top] if top else None
+        why = physics.support_problem(below, t)
+        if why:
+            raise NoPlan(f"I can't: {why}.")
+        if w.view is View.SIDE and w.height_at(target.cell) + t.height > w.levels:
+            raise NoPlan("I can't: the stack would be higher than the world.")
+
+    def aside_spot(self, tid: str, avoid: set[Cell]) -> Cell:
+        """A sensible place to set a thing down out of the way: the nearest
+        empty floor cell, else the nearest stack that can hold it."""
+        w = self.world
+        origin = w.cell_of(tid)
+        t = w.things[tid]
+        best = None
+        for c in w.cells():
+            if c in avoid or w.is_wall(c):
+                continue
+            top = w.top(c)
+            if top is not None and top == tid:
+                continue
+            below = w.things[top] if top else None
+            if physics.support_problem(below, t):
+                continue
+            if w.view is View.SIDE and w.height_at(c) + t.height > w.levels:
+                continue
+            key = (0 if top is None else 1, abs(c[0] - origin[0]) + abs(c[1] - origin[1]), c)
+            if best is None or key < best[0]:
+                best = (key, c)
+        if best is None:
+            raise NoPlan("I can't: there is nowhere to put things out of the way.")
+        return best[1]
+
+    def cell_text(self, cell: Cell) -> str:
+        x, y = spatial.surface(self.world, cell)
+        return f"({x}, {y})"
+
+    def target_text(self, target: Target) -> str:
+        if target.into:
+            return f"in {self.name(target.into)}"
+        if target.onto:
+            return f"on {self.name(target.onto)}"
+        top = self.world.top(target.cell)
+        if top:
+            return f"on {self.name(top)}"
+        return f"at {self.cell_text(target.cell)}"
+
+    # --- literals -----------------------------------------------------------------
+    def achieve(self, lit: Literal) -> None:
+        self.deadline.check()
+        w = self.world
+        if isinstance(lit, Holding):
+            self.take(lit.thing)
+        elif isinstance(lit, InBag):
+            if lit.thing in w.things:
+                self.take(lit.thing, bag=True)
+        elif isinstance(lit, Placed):
+            target = lit.target
+            if target.onto and target.onto != lit.thing:
+                self.clear(target.onto, f"so that I could put {self.name(lit.thing)} on it",
+                           {w.cell_of(lit.thing)} if not w.is_held(lit.thing) else set())
+            if not self.world.is_held(lit.thing):
+                self.take(lit.thing, avoid={target.cell})
+            if lit.keep_holding:
+                level = self.world.height_at(target.cell) if self.world.view is View.SIDE else None
+                self.run(path(self.world, target.cell, level, self.deadline),
+                         f"carried {self.name(lit.thing)} {self.target_text(target)}")
+            else:
+                self.place_held(target)
+        elif isinstance(lit, Created):
+            self.put_item(lit.item, lit.target)
+        elif isinstance(lit, RobotAt):
+            self.run(path(self.world, lit.cell, lit.level, self.deadline), f"went to {self.cell_text(lit.cell)}")
+        elif isinstance(lit, Facing):
+            self.run(_turns(w.robot.facing, lit), f"turned to face {_facing_text(w.robot.facing, lit)}")
+        elif isinstance(lit, Released):
+            held = w.robot.holding
+            if held is None:
+                raise NoPlan("I am not holding anything.")
+            name = self.name(held)
+            self.run([A.RELEASE], f"let go of {name}", moved=(held,))
+        elif isinstance(lit, Grasped):
+            if w.robot.holding is not None:
+                raise NoPlan(f"My gripper is already closed on {self.name(w.robot.holding)}.")
+            top = w.top(w.robot.cell)
+            if top is None:
+                raise NoPlan("There is nothing here to grasp.")
+            self.take(top)
+
+
+def _turns(current: Heading, lit: Facing) -> list[Action]:
+    if lit.heading is None:
+        n = lit.turns
+        if n < 0:
+            return [A.TURN_LEFT] * (-n)
+        return [A.TURN_RIGHT] * n
+    order = [Heading.NORTH, Heading.EAST, Heading.SOUTH, Heading.WEST]
+    diff = (order.index(lit.heading) - order.index(current)) % 4
+    return {0: [], 1: [A.TURN_RIGHT], 2: [A.TURN_RIGHT, A.TURN_RIGHT], 3: [A.TURN_LEFT]}[diff]
+
+
+def _facing_text(current: Heading, lit: Facing) -> str:
+    if lit.heading is not None:
+        return lit.heading.value
+    return {-1: current.left.value, 1: current.right.value, 2: current.opposite.value}.get(lit.turns, "")
+
+
+def plan_conjunction(world: World, conj: Conjunction, deadline: _Deadline, reorder: bool) -> Plan:
+    if reorder and len(conj) > 1:
+        conj = _route(world, conj)
+    p = _Planner(world, deadline)
+    for lit in conj:
+        p.achieve(lit)
+    return Plan(p.steps, p.world)
+
+
+def _route(world: World, conj: Conjunction) -> Conjunction:
+    """Order pick-ups along a short route: nearest first, then 2-opt."""
+    def where(lit: Literal) -> tuple[int, int]:
+        if isinstance(lit, (InBag, Holding)) and lit.thing in world.things:
+            return spatial.point(world, lit.thing)
+        if isinstance(lit, (Placed, Created)):
+            return spatial.point(world, spatial.Place(frozenset([lit.target.cell])))
+        return spatial.point(world, spatial.ROBOT)
+
+    pts = [where(lit) for lit in conj]
+    start = spatial.point(world, spatial.ROBOT) if world.robot.kind != "arm" else (
+        world.robot.cell if world.view is View.TOP else (world.robot.cell[0], world.robot.level))
+
+    def d(a, b) -> float:
+        return abs(a[0] - b[0]) + abs(a[1] - b[1])
+
+    order: list[int] = []
+    left = set(range(len(conj)))
+    cur = start
+    while left:
+        i = min(left, key=lambda k: (d(cur, pts[k]), k))
+        order.append(i)
+        left.remove(i)
+        cur = pts[i]
+    improved = True
+    while improved:
+        improved = False
+        for i in range(len(order) - 1):
+            for j in range(i + 1, len(order)):
+                a = [start] + [pts[k] for k in order]
+                before = d(a[i], a[i + 1]) + (d(a[j + 1], a[j + 2]) if j + 2 < len(a) else 0)
+                after = d(a[i], a[j + 1]) + (d(a[i + 1], a[j + 2]) if j + 2 < len(a) else 0)
+                if after + 1e-9 < before:
+                    order[i:j + 1] = reversed(order[i:j + 1])
+                    improved = True
+    return tuple(conj[k] for k in order)
+
+
+def plan(world: World, goal: Goal, seconds: float = BUDGET_SECONDS) -> Plan:
+    """The cheapest plan that achieves one option of the goal."""
+    deadline = _Deadline(seconds)
+    best: Plan | None = None
+    first_error: KarelError | None = None
+    for conj in goal.options:
+        try:
+            p = plan_conjunction(world, conj, deadline, not goal.ordered)
+        except (NoPlan, ActionError) as exc:
+            if isinstance(exc, NoPlan) and "in time" in exc.message:
+                raise
+            first_error = first_error or exc
+            continue
+        if best is None or len(p) < len(best):
+            best = p
+    if best is None:
+        if isinstance(first_error, ActionError):
+            raise NoPlan(f"I can't: {first_error.reason}.")
+        raise first_error or NoPlan("I can't find a way to do that.")
+    return best

@@ -1,0 +1,432 @@
+"""Grounding descriptions in the world: which things, stacks or places an
+`Entity` of the STP means, here and now.
+
+`ground(entity, ctx)` returns a `Grounding`: the candidate referents and
+how many of them the words ask for (exactly one for "the", any one for "a",
+all for "every"/plurals). Relations are tested with spatial.py, with the
+landmark grounded the same way (any landmark that fits will do: "the block
+on the red block" is fine when only one of two red blocks has a block on
+it). Superlatives, ordinals and position words pick among what is left.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Union
+
+from karel_nlu.errors import KarelError
+from karel_nlu.ptr import spatial
+from karel_nlu.ptr.memory import Memory
+from karel_nlu.ptr.spatial import ROBOT, Group, Landmark, Place
+from karel_nlu.stp.predicate import Entity, Predicate, Relation
+from karel_nlu.world.model import View, World
+
+Referent = Landmark
+
+
+class GroundingError(KarelError):
+    kind = "no_referent"
+
+
+class Ambiguous(KarelError):
+    """The words fit more than one thing and "the" asks for one."""
+
+    kind = "ambiguous"
+
+    def __init__(self, entity: Entity, options: list[Referent], message: str):
+        self.entity = entity
+        self.options = options
+        super().__init__(message)
+
+
+@dataclass
+class Context:
+    world: World
+    memory: Memory = field(default_factory=Memory)
+    mentioned: list[str] = field(default_factory=list)  # ids named earlier in this instruction
+    trajector: str | None = None  # the thing being moved, for "the nearest block"
+    guesses: list[str] = field(default_factory=list)  # "By 'it', I assume you mean ..."
+    choices: dict = field(default_factory=dict)  # entity -> chosen referent (after a question)
+
+
+@dataclass(frozen=True)
+class Grounding:
+    entity: Entity
+    options: tuple[Referent, ...]
+    mode: str  # "one" (the), "any" (a), "all" (every, plurals), "count" (two)
+    count: int = 1
+
+    @property
+    def single(self) -> Referent:
+        return self.options[0]
+
+
+def kind_of(world: World, e: Entity) -> str:
+    """The entity's kind in this world: a world may say that "box" means a block."""
+    return world.words.get(e.noun, e.kind) if e.noun else e.kind
+
+
+def things_of(world: World, kind: str) -> list[str]:
+    if kind == "thing":
+        return list(world.things)
+    return [t for t, th in world.things.items() if th.type == kind]
+
+
+def columns(world: World) -> list[Group]:
+    """Every stack of two or more things, as a group."""
+    return [Group(s) for c, s in sorted(world.stacks.items()) if len(s) >= 2]
+
+
+# ----- the main entry ------------------------------------------------------------
+def ground(e: Entity, ctx: Context) -> Grounding:
+    """What the description means in ctx.world, with how many it asks for."""
+    if e in ctx.choices:
+        return Grounding(e, (ctx.choices[e],), "one")
+    cands = candidates(e, ctx)
+    mode, count = _mode(e)
+    if not cands:
+        raise GroundingError(no_referent_message(e, ctx))
+    if mode == "one" and len(cands) > 1:
+        raise Ambiguous(e, cands, ambiguity_message(e, cands, ctx.world))
+    if mode == "count" and len(cands) < count:
+        raise GroundingError(f"I see only {len(cands)} {_noun(e, len(cands))} "
+                             f"{_matching(e)}, not {count}.")
+    return Grounding(e, tuple(cands), mode, count)
+
+
+def _mode(e: Entity) -> tuple[str, int]:
+    if e.pronoun == "them":
+        return "all", 1
+    if e.det == "all":
+        return "all", 1
+    if e.count is not None and e.count > 1:
+        return "count", e.count
+    if e.det in ("a", "any") or e.other and e.det is None and False:
+        return "any", 1
+    if e.plural and e.det in ("the", None) and e.kind not in ("region",):
+        return "all", 1
+    return "one", 1
+
+
+def candidates(e: Entity, ctx: Context) -> list[Referent]:
+    """Everything the description fits, before "the"/"a"/"all" are applied."""
+    world = ctx.world
+    if e.pronoun in ("it", "that", "them") and e.kind == "thing":
+        return _pronoun(e, ctx)
+    kind = kind_of(world, e)
+    if e.pronoun == "one" and kind == "thing" and ctx.memory.kind:
+        kind = ctx.memory.kind
+    if kind == "robot":
+        return [ROBOT]
+    if kind == "speaker":
+        raise GroundingError("I can't see you: you are not in my world.")
+    if kind == "here":
+        return [Place(frozenset([world.robot.cell]), "here", world.robot.level)]
+    if kind in ("region", "board", "cell"):
+        return _places(e, kind, ctx)
+    if kind == "conj":
+        return _conj(e, ctx)
+    if kind == "group":
+        pool: list[Referent] = _groups(e, ctx)
+    elif len(e.colors) > 1:
+        # "the red and blue block": one block cannot be two colours, so
+        # people mean the stack of a red and a blue block.
+        pool = _groups(e.with_(relations=()), ctx, member_kind=kind) + []
+        pool = [g for g in pool if _relations_hold(g, e.relations, ctx)]
+        return _pick(e, pool, ctx)
+    else:
+        pool = [t for t in things_of(world, kind) if _fits(t, e, ctx)]
+        if e.plural and e.det in ("the", None) and kind != "thing":
+            # "on top of the red blocks": the stack they form, too.
+            pool = pool + [g for g in _member_groups(pool, world)]
+    pool = [r for r in pool if _relations_hold(r, e.relations, ctx)]
+    return _pick(e, pool, ctx)
+
+
+def _pronoun(e: Entity, ctx: Context) -> list[Referent]:
+    m = ctx.memory
+    world = ctx.world
+    if e.pronoun == "them":
+        ids = [t for t in m.them if t in world.things]
+        return ids
+    if m.it and m.it in world.things:
+        return [m.it]
+    if world.robot.holding:
+        return [world.robot.holding]
+    return []
+
+
+def _conj(e: Entity, ctx: Context) -> list[Referent]:
+    out: list[Referent] = []
+    for r in e.relations:
+        for part in r.landmarks:
+            g = ground(part, ctx)
+            out.extend(g.options if g.mode != "one" else [g.single])
+    return out
+
+
+def _fits(tid: str, e: Entity, ctx: Context) -> bool:
+    world = ctx.world
+    t = world.things[tid]
+    if e.colors and t.color not in e.colors:
+        return False
+    if e.size and not _size_fits(t.size, e.size):
+        return False
+    if e.held and not world.is_held(tid):
+        return False
+    if e.single and (world.is_held(tid) or len(world.stack(world.cell_of(tid))) != 1):
+        return False
+    if e.clear and (world.is_held(tid) or world.above(tid) is not None):
+        return False
+    if e.other and tid in ctx.mentioned:
+        return False
+    return True
+
+
+def _size_fits(have: str | None, want: str) -> bool:
+    sizes = {"small": "small", "little": "small", "tiny": "small", "large": "large", "big": "large",
+             "huge": "large", "medium": "medium"}
+    return have is not None and sizes.get(have, have) == sizes.get(want, want)
+
+
+def _groups(e: Entity, ctx: Context, member_kind: str | None = None) -> list[Referent]:
+    world = ctx.world
+    kinds = {member_kind} if member_kind else set()
+    for r in e.relations:
+        if r.concept == "of":
+            for m in r.landmarks:
+                if isinstance(m, Entity):
+                    kinds.add(kind_of(world, m))
+                    if m.colors and not e.colors:
+                        e = e.with_(colors=m.colors)
+    out = []
+    for g in columns(world):
+        types = {world.things[t].type for t in g.ids}
+        if kinds - {"thing"} and not types <= kinds:
+            continue
+        if e.colors:
+            colors = {world.things[t].color for t in g.ids}
+            if colors != set(e.colors):
+                continue
+        if e.other and any(t in ctx.mentioned for t in g.ids):
+            continue
+        out.append(g)
+    return out
+
+
+def _member_groups(ids: list[str], world: World) -> list[Group]:
+    by_cell: dict = {}
+    for t in ids:
+        if not world.is_held(t):
+            by_cell.setdefault(world.cell_of(t), []).append(t)
+    out = []
+    for cell, ts in by_cell.items():
+        stack = world.stack(cell)
+        if len(ts) >= 2:
+            run = tuple(x for x in stack if x in ts)
+            out.append(Group(run))
+    return out
+
+
+def _places(e: Entity, kind: str, ctx: Context) -> list[Referent]:
+    world = ctx.world
+    if e.cell is not None:
+        coords = (e.cell.x, e.cell.y)
+        cell, level = world.from_display(coords)
+        if not world.in_bounds(cell):
+            raise GroundingError(f"({e.cell.x}, {e.cell.y}) is outside the world, which is "
+                                 f"{world.width} by {world.size[1]}.")
+        pool: list[Referent] = [Place(frozenset([cell]), e.cell.text(), level if world.view is View.SIDE else None)]
+    elif kind == "board":
+        pool = spatial.region(world, "board")
+    elif kind == "cell":
+        pool = [Place(frozenset([c]), f"({c[0]}, {c[1]})") for c in world.cells()]
+    else:
+        pool = spatial.region(world, e.noun or "board", e.positions)
+    plain = [r for r in e.relations if r.concept not in ("part of",)]
+    out = []
+    for p in pool:
+        if all(_place_relation(p, r, ctx) for r in plain if r.concept not in _SUPERLATIVE_RELATIONS):
+            out.append(p)
+    return _pick(e.with_(positions=() if kind == "region" else e.positions), out, ctx)
+
+
+def _place_relation(p: Place, r: Relation, ctx: Context) -> bool:
+    """A place fits "left of the box", "near the tower": some cell of it is
+    among the places that make the relation true."""
+    world = ctx.world
+    for lm in _landmarks(r, ctx):
+        if r.concept in ("in", "on", "at", "part of"):
+            if isinstance(lm, Place) and p.cells & lm.cells:
+                return True
+            continue
+        targets = spatial.places(world, r.concept, lm, None, r.measure.count if r.measure else None)
+        if any(t.cell in p.cells for t in targets):
+            return True
+    return False
+
+
+_SUPERLATIVE_RELATIONS = ("nearest", "farthest")
+
+
+def _landmarks(r: Relation, ctx: Context) -> list[Referent]:
+    out: list[Referent] = []
+    for lm in r.landmarks:
+        if isinstance(lm, Entity):
+            try:
+                out.extend(candidates(lm, ctx))
+            except GroundingError:
+                continue
+    return out
+
+
+def _relations_hold(ref: Referent, relations: tuple[Relation, ...], ctx: Context) -> bool:
+    world = ctx.world
+    x = ref if isinstance(ref, str) else (ref.ids[0] if isinstance(ref, Group) else None)
+    if x is None:
+        return not relations
+    for r in relations:
+        if r.concept in _SUPERLATIVE_RELATIONS or r.concept in ("of", "member", "part of"):
+            continue
+        lms = _landmarks(r, ctx)
+        if r.concept == "between":
+            ok = len(lms) >= 2 and any(spatial.between(world, x, a, b) for a in lms for b in lms if a != b)
+        elif isinstance(ref, Group) and r.concept in ("on", "above", "from"):
+            ok = any(spatial.holds(world, r.concept, ref.ids[0], lm) for lm in lms)
+        else:
+            ok = any(spatial.holds(world, r.concept, x, lm) for lm in lms)
+        if r.negated:
+            ok = not ok
+        if not ok:
+            return False
+    return True
+
+
+# ----- picking among candidates ----------------------------------------------------
+def _pick(e: Entity, pool: list[Referent], ctx: Context) -> list[Referent]:
+    world = ctx.world
+    for r in e.relations:
+        if r.concept in _SUPERLATIVE_RELATIONS and pool:
+            lms = _landmarks(r, ctx)
+            if not lms:
+                return []
+            sign = 1 if r.concept == "nearest" else -1
+            pool = _extreme(pool, lambda ref: sign * min(spatial.distance(world, _as_lm(ref), lm) for lm in lms))
+    if e.superlative and pool:
+        pool = _superlative(e.superlative, pool, ctx)
+    if e.positions and pool and e.kind not in ("region",) and len(pool) > 1:
+        for p in e.positions:
+            sup = {"left": "leftmost", "right": "rightmost", "back": "backmost", "front": "frontmost",
+                   "east": "rightmost", "west": "leftmost"}.get(p)
+            if sup:
+                pool = _superlative(sup, pool, ctx)
+    if e.ordinal is not None and pool:
+        ordered = sorted(pool, key=lambda ref: _reading_order(world, ref))
+        i = e.ordinal - 1 if e.ordinal > 0 else len(ordered) + e.ordinal
+        pool = [ordered[i]] if 0 <= i < len(ordered) else []
+    return pool
+
+
+def _as_lm(ref: Referent) -> Landmark:
+    return ref
+
+
+def _extreme(pool: list[Referent], key) -> list[Referent]:
+    scores = [(key(r), i) for i, r in enumerate(pool)]
+    best = min(s for s, _ in scores)
+    return [pool[i] for s, i in scores if abs(s - best) < 1e-9]
+
+
+def _superlative(name: str, pool: list[Referent], ctx: Context) -> list[Referent]:
+    world = ctx.world
+
+    def pt(r):
+        return spatial.point(world, r)
+
+    if name in ("leftmost", "rightmost"):
+        sign = 1 if name == "leftmost" else -1
+        return _extreme(pool, lambda r: sign * pt(r)[0])
+    if name in ("frontmost", "backmost"):
+        sign = 1 if name == "frontmost" else -1
+        return _extreme(pool, lambda r: sign * pt(r)[1])
+    if name in ("topmost", "bottommost"):
+        sign = -1 if name == "topmost" else 1
+        return _extreme(pool, lambda r: sign * _level(world, r))
+    if name in ("nearest", "farthest"):
+        sign = 1 if name == "nearest" else -1
+        anchor = ctx.trajector if ctx.trajector and ctx.trajector in world.things else ROBOT
+        return _extreme([r for r in pool if r != anchor], lambda r: sign * spatial.distance(world, r, anchor))
+    if name in ("biggest", "smallest"):
+        sign = -1 if name == "biggest" else 1
+        return _extreme(pool, lambda r: sign * _bulk(world, r))
+    return pool
+
+
+def _level(world: World, r: Referent) -> int:
+    if isinstance(r, str):
+        return world.level_of(r)
+    if isinstance(r, Group):
+        return world.level_of(r.ids[-1])
+    return 0
+
+
+def _bulk(world: World, r: Referent) -> float:
+    sizes = {"small": 1, "little": 1, "tiny": 0.5, "medium": 2, "large": 3, "big": 3, "huge": 4}
+    if isinstance(r, str):
+        t = world.things[r]
+        return sizes.get(t.size or "medium", 2) * t.height
+    if isinstance(r, Group):
+        return len(r.ids)
+    return 0
+
+
+def _reading_order(world: World, r: Referent) -> tuple:
+    x, y = spatial.point(world, r)
+    return (x, -y) if world.view is View.SIDE else (x, -y)
+
+
+# ----- words for messages ------------------------------------------------------------
+def _noun(e: Entity, n: int) -> str:
+    head = e.noun or e.kind
+    return head if n == 1 else head + ("es" if head.endswith(("s", "x")) else "s")
+
+
+def _matching(e: Entity) -> str:
+    words = []
+    if e.colors:
+        words.append(" and ".join(e.colors))
+    return ("that are " + words[0]) if words else "here"
+
+
+def no_referent_message(e: Entity, ctx: Context) -> str:
+    if e.pronoun in ("it", "that"):
+        return f"I don't know what '{e.word or e.pronoun}' means here: nothing has been mentioned yet."
+    if e.pronoun == "them":
+        return "I don't know what 'them' means here: no group of things has been mentioned yet."
+    desc = e.with_(det=None, count=None).text(det=False)
+    if e.other:
+        return f"I see no other {desc.replace('other ', '')}."
+    return f"I see no {desc}."
+
+
+def ambiguity_message(e: Entity, options: list[Referent], world: World) -> str:
+    from karel_nlu.ptr.describe import distinguish
+
+    names = distinguish(world, options)
+    phrase = e.with_(det=None).text(det=False)
+    listed = ", ".join(names[:-1]) + " or " + names[-1] if len(names) > 1 else names[0]
+    return f"Which {phrase} do you mean: {listed}?"
+
+
+def predicate_entities(p: Predicate) -> list[Entity]:
+    out = []
+    for x in (p.object, p.goal):
+        if isinstance(x, Entity):
+            out.append(x)
+        elif isinstance(x, Predicate):
+            out.extend(predicate_entities(x))
+    return out
+
+
+Ref = Union[str, Group, Place]
+_ = replace

@@ -1,0 +1,397 @@
+"""What each atomic verb asks of the world: a predicate (already grounded
+in the sentence's words) becomes a `Goal` over thing ids.
+
+The action schemas named in knowledge/verbs.yaml (`atomic:`) are defined
+here: take, keep, place, drop, travel, turn, release, grasp, create, align,
+collect. Destinations come from spatial.py; descriptions from referents.py.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from karel_nlu.ptr import spatial
+from karel_nlu.ptr.goals import (Created, Facing, Goal, Grasped, Holding, InBag, Placed, Released,
+                                 RobotAt)
+from karel_nlu.ptr.referents import Context, Grounding, GroundingError, ground, kind_of
+from karel_nlu.ptr.spatial import ROBOT, Group, Place, Target
+from karel_nlu.stp.lexicon import Lexicon
+from karel_nlu.stp.predicate import Entity, Predicate
+from karel_nlu.world import physics
+from karel_nlu.world.model import Heading, View, World
+
+
+class Impossible(GroundingError):
+    """What was asked breaks a law of the world or makes no sense in it."""
+
+    kind = "impossible"
+
+
+class Incomplete(Impossible):
+    """The sentence leaves out something needed: "put the ball" (where?)."""
+
+    kind = "incomplete"
+
+
+@dataclass
+class Intent:
+    goal: Goal
+    schema: str
+    mover: str | None = None  # the thing to be moved, if one
+    mentions: list[str] = field(default_factory=list)
+    kind: str | None = None  # the kind of thing named last
+    nothing_to_do: str | None = None  # "I am already holding the red block."
+
+
+def schema_of(p: Predicate, lex: Lexicon) -> str:
+    if len(p.base) > 1:
+        return "keep" if "hold" in p.base else lex.atomic.get(p.base[-1], "place")
+    return lex.atomic.get(p.base[0] if p.base else p.verb, "place")
+
+
+def build(p: Predicate, ctx: Context, lex: Lexicon) -> Intent:
+    """The goal of one predicate in the context's world."""
+    schema = schema_of(p, lex)
+    obj = p.object
+    if obj is not None and kind_of(ctx.world, obj) == "robot":
+        obj = None  # "move yourself to the box", "align the claw to the ball"
+        if schema in ("place", "keep", "drop", "take"):
+            schema = "travel"
+    if obj is None and schema in ("place", "drop") and p.goal is not None:
+        schema = "travel"
+    handler = _SCHEMAS.get(schema)
+    if handler is None:
+        raise Impossible(f"I don't know how to {p.verb}.")
+    return handler(p, obj, ctx)
+
+
+# ----- objects ---------------------------------------------------------------------
+def _object(obj: Entity | None, ctx: Context, verb: str) -> Grounding:
+    if obj is None:
+        raise Incomplete(f"What should I {verb}?")
+    g = ground(obj, ctx)
+    things = [r for r in g.options if isinstance(r, str)]
+    if not things:
+        kinds = {type(r).__name__ for r in g.options}
+        if "Group" in kinds:
+            raise Impossible("I can only move one thing at a time, not a whole stack.")
+        raise Impossible(f"I can't {verb} a place.")
+    return Grounding(g.entity, tuple(things), g.mode, g.count)
+
+
+def _bag_item(obj: Entity | None, ctx: Context) -> str | None:
+    """'a diamond', 'the diamond', 'two diamonds': from the bag, when Karel
+    carries such items and the words describe no thing in particular."""
+    if obj is None or obj.pronoun or obj.relations or obj.colors or obj.held or obj.other:
+        return None
+    kind = kind_of(ctx.world, obj)
+    if not physics.is_countable(kind):
+        return None
+    n = ctx.world.robot.count(kind)
+    return kind if n is None or n > 0 else None
+
+
+def _remember(intent: Intent, g: Grounding | None, e: Entity | None) -> Intent:
+    if g is not None:
+        intent.mentions.extend(r for r in g.options if isinstance(r, str))
+    if e is not None and e.kind not in ("thing", "robot", "region", "cell", "board", "group", "conj"):
+        intent.kind = e.kind
+    return intent
+
+
+# ----- destinations ----------------------------------------------------------------
+def targets(goal: Predicate | Entity | None, mover: str | None, ctx: Context, travel: bool = False) -> list[Target]:
+    """Every place the goal allows, the likeliest first."""
+    world = ctx.world
+    if goal is None:
+        return []
+    if isinstance(goal, Entity):
+        return _to_entity(goal, mover, ctx, travel)
+    if goal.verb == "to":
+        return targets(goal.goal, mover, ctx, travel)
+    concept = goal.verb
+    n = goal.measure.count if goal.measure else None
+    if goal.goal is None:
+        return _direction(concept, mover, ctx, n, travel)
+    if concept == "between":
+        g = ground(goal.goal, ctx) if isinstance(goal.goal, Entity) else None
+        opts = [r for r in (g.options if g else ())]
+        if len(opts) != 2:
+            raise Impossible("'between' needs two things.")
+        return spatial.between_places(world, opts[0], opts[1])
+    if isinstance(goal.goal, Predicate):
+        return targets(goal.goal, mover, ctx, travel)
+    lm_g = ground(goal.goal, ctx)
+    if isinstance(goal.goal, Entity) and goal.goal.kind not in ("robot",):
+        ctx.mentioned.extend(r for r in lm_g.options if isinstance(r, str))
+    out: list[Target] = []
+    for lm in lm_g.options:
+        if isinstance(lm, str) and lm == mover:
+            continue
+        if concept in ("below",):
+            raise Impossible(f"I can't put something under {_name(world, lm)}: it would have to be lifted.")
+        if concept == "in" and isinstance(lm, str) and not physics.is_container(world.things[lm]):
+            raise Impossible(f"{_name(world, lm).capitalize()} cannot hold things inside it.")
+        if concept in ("nearest", "farthest"):
+            concept = "next to"
+        out.extend(spatial.places(world, concept, lm, mover, n))
+    return out
+
+
+def _to_entity(e: Entity, mover: str | None, ctx: Context, travel: bool) -> list[Target]:
+    world = ctx.world
+    g = ground(e, ctx)
+    out: list[Target] = []
+    for lm in g.options:
+        if isinstance(lm, Place):
+            out.extend(spatial.places(world, "at", lm, mover))
+        elif lm is ROBOT:
+            out.extend(spatial.places(world, "next to" if not travel else "at", lm, mover) or
+                       spatial.places(world, "at", lm, mover))
+        elif isinstance(lm, str) and physics.is_container(world.things[lm]) and not travel:
+            out.extend(spatial.places(world, "in", lm, mover))
+        else:
+            out.extend(spatial.places(world, "next to", lm, mover))
+    return out
+
+
+def _direction(concept: str, mover: str | None, ctx: Context, n: int | None, travel: bool) -> list[Target]:
+    world = ctx.world
+    if concept == "down":
+        c = world.robot.cell if travel or mover is None or world.is_held(mover) else world.cell_of(mover)
+        return [Target(c, spatial.surface(world, c), spatial.surface(world, c))]
+    if concept == "up":
+        raise Impossible("Up where? Things cannot float.") if not travel else None
+    origin = world.robot.cell if travel or mover is None or world.is_held(mover) else world.cell_of(mover)
+    if concept in ("front", "back") and world.view is View.TOP:
+        forward = world.robot.facing if world.robot.kind == "karel" else Heading.SOUTH
+        step = forward.delta if concept == "front" else forward.opposite.delta
+    else:
+        step = spatial.direction_delta(world, concept)
+    if step is None:
+        raise Impossible(f"I don't know which way '{concept}' is here.")
+    k = n or 1
+    cell = (origin[0] + step[0] * k, origin[1] + step[1] * k)
+    if not world.in_bounds(cell):
+        raise Impossible(f"That would take it off the edge of the world.")
+    ref = world.display(origin, world.level_of(mover) if mover and not world.is_held(mover) else 0)
+    return [Target(cell, ref, spatial.surface(world, cell))]
+
+
+def _name(world: World, lm) -> str:
+    from karel_nlu.ptr.describe import describe
+
+    return describe(world, lm)
+
+
+# ----- the schemas -----------------------------------------------------------------
+def _take(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
+    if p.goal is not None and not (isinstance(p.goal, Predicate) and p.goal.verb == "up"):
+        return _place(p, obj, ctx)
+    g = _object(obj, ctx, "pick up")
+    world = ctx.world
+    countable = [physics.is_countable(world.things[t].type) for t in g.options]
+    if g.mode == "all" or g.mode == "count":
+        if not all(countable):
+            if len(g.options) == 1:
+                g = Grounding(g.entity, g.options, "one")
+            else:
+                raise Impossible("I can only hold one thing at a time.")
+        else:
+            picks = g.options if g.mode == "all" else g.options
+            if g.mode == "count":
+                return _remember(Intent(Goal(tuple(tuple(InBag(t) for t in combo)
+                                                   for combo in _combos(picks, g.count)), ordered=False),
+                                        "take"), g, obj)
+            return _remember(Intent(Goal((tuple(InBag(t) for t in picks),), ordered=False), "take"), g, obj)
+    options = []
+    for t in g.options:
+        lit = InBag(t) if physics.is_countable(world.things[t].type) else Holding(t)
+        options.append((lit,))
+    intent = Intent(Goal(tuple(options)), "take")
+    if len(g.options) == 1 and world.is_held(g.options[0]):
+        intent.nothing_to_do = f"I am already holding {_name(world, g.options[0])}."
+    return _remember(intent, g, obj)
+
+
+def _combos(items, k):
+    import itertools
+
+    return list(itertools.combinations(items, k))[:50]
+
+
+def _place(p: Predicate, obj: Entity | None, ctx: Context, keep: bool = False) -> Intent:
+    world = ctx.world
+    item = _bag_item(obj, ctx)
+    verb = p.word or p.verb
+    if p.goal is None:
+        raise Incomplete(f"Where should I {verb.split(' ')[0]} {obj.text() if obj else 'it'}?")
+    if item is not None:
+        return _create(p, obj, ctx, item)
+    g = _object(obj, ctx, verb.split(" ")[0])
+    ctx.mentioned.extend(g.options)
+    movers = list(g.options)
+    if g.mode == "all":
+        conj = []
+        for t in movers:
+            ts = targets(p.goal, t, ctx)
+            if not ts:
+                raise Impossible(_no_place(p))
+            conj.append(Placed(t, ts[0], keep))
+        return _remember(Intent(Goal((tuple(conj),)), "place"), g, obj)
+    options = []
+    for t in movers:
+        ctx.trajector = t
+        for tg in targets(p.goal, t, ctx):
+            options.append((Placed(t, tg, keep),))
+    if not options:
+        raise Impossible(_no_place(p))
+    intent = Intent(Goal(tuple(options)), "place", mover=movers[0] if len(movers) == 1 else None)
+    return _remember(intent, g, obj)
+
+
+def _no_place(p: Predicate) -> str:
+    return f"I see no place that is {p.goal.text() if p.goal else 'there'}."
+
+
+def _keep(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
+    if p.goal is None:
+        return _take(p, obj, ctx)
+    return _place(p, obj, ctx, keep=True)
+
+
+def _drop(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
+    world = ctx.world
+    held = world.robot.holding
+    if p.goal is not None and not (isinstance(p.goal, Predicate) and p.goal.verb == "down"):
+        return _place(p, obj, ctx)
+    if obj is None:
+        if held is None:
+            raise Impossible("I am not holding anything.")
+        return Intent(Goal(((Released(),),)), "drop", mentions=[held])
+    item = _bag_item(obj, ctx)
+    if item is not None and (held is None or world.things[held].type != item):
+        here = world.robot.cell
+        t = Target(here, spatial.surface(world, here), spatial.surface(world, here))
+        return Intent(Goal(((Created(item, t),),)), "create")
+    g = ground(obj, ctx)
+    if held is not None and held in g.options:
+        return _remember(Intent(Goal(((Released(),),)), "drop", mover=held), Grounding(g.entity, (held,), "one"), obj)
+    if held is None:
+        raise Impossible(f"I am not holding {obj.text()}.")
+    raise Impossible(f"I am holding {_name(world, held)}, not {obj.text()}.")
+
+
+def _travel(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
+    world = ctx.world
+    ts = targets(p.goal, None, ctx, travel=True)
+    if not ts:
+        raise Impossible(_no_place(p) if p.goal is not None else "Where should I go?")
+    options = []
+    for t in ts:
+        level = None
+        if world.view is View.SIDE:
+            level = world.height_at(t.cell)
+        options.append((RobotAt(t.cell, level, t),))
+    return Intent(Goal(tuple(options)), "travel")
+
+
+def _turn(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
+    world = ctx.world
+    goal = p.goal
+    if obj is not None and goal is None:
+        goal = Predicate("to", goal=obj)
+    if goal is None:
+        if p.word.endswith("around"):
+            return Intent(Goal(((Facing(turns=2),),)), "turn")
+        raise Impossible("Which way should I turn?")
+    while isinstance(goal, Predicate) and goal.verb == "to" and isinstance(goal.goal, Predicate):
+        goal = goal.goal
+    if isinstance(goal, Predicate) and goal.goal is None:
+        rel = {"left": -1, "right": 1, "back": 2}.get(goal.verb)
+        if rel is not None:
+            return Intent(Goal(((Facing(turns=rel),),)), "turn")
+        compass = {"north": Heading.NORTH, "south": Heading.SOUTH, "east": Heading.EAST, "west": Heading.WEST}
+        if goal.verb in compass:
+            return Intent(Goal(((Facing(compass[goal.verb]),),)), "turn")
+        raise Impossible(f"I can't turn {goal.verb}.")
+    target = goal.goal if isinstance(goal, Predicate) else goal
+    if not isinstance(target, Entity):
+        raise Impossible("Which way should I turn?")
+    g = ground(target, ctx)
+    lm = g.options[0]
+    tx, ty = spatial.cell_of(world, lm)
+    rx, ry = world.robot.cell
+    dx, dy = tx - rx, ty - ry
+    if (dx, dy) == (0, 0):
+        raise Impossible("I am right there already.")
+    if abs(dx) >= abs(dy) or world.view is View.SIDE:
+        heading = Heading.EAST if dx > 0 else Heading.WEST
+    else:
+        heading = Heading.NORTH if dy > 0 else Heading.SOUTH
+    return _remember(Intent(Goal(((Facing(heading),),)), "turn"), g, target)
+
+
+def _release(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
+    if ctx.world.robot.holding is None:
+        raise Impossible("My gripper is open already: I am not holding anything.")
+    return Intent(Goal(((Released(),),)), "release")
+
+
+def _grasp(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
+    if obj is not None:
+        return _take(p, obj, ctx)
+    return Intent(Goal(((Grasped(),),)), "grasp")
+
+
+def _create(p: Predicate, obj: Entity | None, ctx: Context, item: str | None = None) -> Intent:
+    world = ctx.world
+    item = item or _bag_item(obj, ctx)
+    if item is None:
+        kind = kind_of(world, obj) if obj else "diamond"
+        if physics.is_countable(kind):
+            raise Impossible(f"My bag has no {physics.plural(kind)} left.")
+        raise Impossible(f"I can only make things appear from my bag, like diamonds.")
+    ts = targets(p.goal, None, ctx)
+    if not ts:
+        raise Impossible(_no_place(p))
+    n = obj.count if obj and obj.count else 1
+    have = world.robot.count(item)
+    if have is not None and have < n:
+        raise Impossible(f"I have only {have} {physics.plural(item) if have != 1 else item} in my bag.")
+    if n == 1:
+        return Intent(Goal(tuple((Created(item, t),) for t in ts)), "create")
+    # Several: one at each of the nearest places, stacked when there are too few.
+    chosen = [ts[i % len(ts)] for i in range(n)]
+    return Intent(Goal((tuple(Created(item, t) for t in chosen),)), "create")
+
+
+def _align(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
+    world = ctx.world
+    goal = p.goal
+    while isinstance(goal, Predicate) and goal.goal is not None and not isinstance(goal.goal, Entity):
+        goal = goal.goal
+    lm_e = goal.goal if isinstance(goal, Predicate) else goal
+    if not isinstance(lm_e, Entity):
+        raise Impossible("What should I line up with?")
+    g = ground(lm_e, ctx)
+    lm = g.options[0]
+    c = spatial.cell_of(world, lm)
+    level = world.height_at(c) if world.view is View.SIDE else None
+    t = Target(c, spatial.top_display(world, lm), world.display(c, level or 0))
+    return _remember(Intent(Goal(((RobotAt(c, level, t),),)), "align"), g, lm_e)
+
+
+def _collect(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
+    if obj is None:
+        raise Impossible("What should I collect?")
+    obj = obj.with_(det="all") if obj.det != "all" and obj.count is None else obj
+    if p.goal is not None:
+        return _place(p, obj, ctx)
+    return _take(Predicate("lift", object=obj, base=("lift",)), obj, ctx)
+
+
+_SCHEMAS = {"take": _take, "keep": _keep, "place": _place, "drop": _drop, "travel": _travel, "turn": _turn,
+            "release": _release, "grasp": _grasp, "create": _create, "align": _align, "collect": _collect}
+
+_ = Group
