@@ -9,8 +9,9 @@ colors:
   yellow: {words: [yellow, gold, golden], style: yellow, letter: Y}
   cyan: {words: [cyan, turquoise, "light blue", "sky blue", "blue sky", aqua, teal, "baby blue"], style: cyan, letter: C}
   magenta: {words: [magenta, purple, pink, violet, "light purple", "dark pink", lilac, mauve, fuchsia], style: magenta, letter: M}
-  gray: {words: [gray, grey, "light gray", "light grey", "dark gray", "dark grey", silver], style: bright_black, letter: X}
-  white: {words: [white], style: white, letter: W}
+  gray: {words: [gray, grey, "dark gray", "dark grey", silver], style: bright_black, letter: X}
+  # A white block looks light grey, and people call it so.
+  white: {words: [white, "light gray", "light grey", "off white"], style: white, letter: W}
   black: {words: [black], style: black}
   orange: {words: [orange], style: dark_orange}
   brown: {words: [brown], style: orange4}

@@ -19,8 +19,9 @@ nouns:
   tile: {words: [tile, cell, square, space, spot, position, place, field, location, slot, point, corner square],
          kind: cell}
   board: {words: [board, floor, ground, grid, table, surface, world, tabletop, platform], kind: board}
-  stack: {words: [stack, tower, pile, heap, column, building, structure, combination, bunch, group, set],
-          kind: group}
+  # A parallelepiped is the box shape that cubes stacked together make.
+  stack: {words: [stack, tower, pile, heap, column, building, structure, combination, bunch, group, set,
+                  parallelepiped, parallelipiped, cuboid], kind: group}
   thing: {words: [thing, object, item, piece, shape, figure, element, toy, entity], kind: thing}
   robot: {words: [robot, karel, yourself, you, arm, claw, gripper, hand, "robot arm", "robotic arm"],
           kind: robot}

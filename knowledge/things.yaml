@@ -14,7 +14,7 @@
 #   glyph:      how the renderer draws it (ascii: when colour and Unicode are off)
 types:
   block:
-    words: [block, cube, brick, parallelepiped, parallelipiped, slab]
+    words: [block, cube, brick, slab]
     supports: all
     pickable: true
     solid: true

@@ -55,12 +55,14 @@ superlatives:
 
 # Position words that modify a noun: on a region they say which one ("the
 # top left corner", "the left edge"); on a thing they pick the one furthest
-# that way ("the left grey cube").
+# that way ("the left grey cube"). A top view is seen by a viewer at its
+# south edge looking north, as the robot sees it: the front (top, far side)
+# is north, the back (bottom, near side) is south.
 positions:
   left: [left, "left hand", "left-hand", lefthand]
   right: [right, "right hand", "right-hand", righthand]
-  back: [top, back, upper, far, rear, "far back", north, northern]
-  front: [bottom, front, lower, near, south, southern]
+  front: [front, top, upper, far, north, northern, "far side"]
+  back: [back, bottom, lower, near, rear, south, southern, "near side"]
   centre: [centre, center, middle, central]
   east: [east, eastern]
   west: [west, western]

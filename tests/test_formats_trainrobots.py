@@ -53,15 +53,16 @@ def data_boards() -> dict:
 
 # ----- orientation --------------------------------------------------------------------
 @pytest.mark.parametrize("file_xy, cell, where", [
-    ((0, 7), (1, 8), "back left is the north-west corner"),
-    ((7, 0), (8, 1), "front right is the south-east corner"),
-    ((7, 7), (1, 1), "front left is the south-west corner"),
-    ((0, 0), (8, 8), "back right is the north-east corner"),
-    ((3, 5), (3, 5), "file y 5 is world x 3, file x 3 is world y 5"),
-    ((6, 2), (6, 2), "file y 2 is world x 6, file x 6 is world y 2"),
-    ((7, 3), (5, 1), "the front edge is the south row"),
+    ((7, 7), (1, 8), "the far left (top left) corner is the north-west corner"),
+    ((7, 0), (8, 8), "the far right corner is the north-east corner"),
+    ((0, 7), (1, 1), "the back left corner, by the arm, is the south-west corner"),
+    ((0, 0), (8, 1), "the back right corner is the south-east corner"),
+    ((3, 5), (3, 4), "file y 5 is world x 3, file x 3 is world y 4"),
+    ((6, 2), (6, 7), "file y 2 is world x 6, file x 6 is world y 7"),
+    ((7, 3), (5, 8), "the far (front) edge is the north row"),
+    ((0, 3), (5, 1), "the arm's own (back) edge is the south row"),
 ])
-def test_the_board_is_seen_from_the_speakers_side(file_xy, cell, where) -> None:
+def test_the_board_is_seen_from_the_arms_side(file_xy, cell, where) -> None:
     assert to_world(*file_xy) == cell, where
     assert to_file(cell) == file_xy
 

@@ -31,7 +31,24 @@ def _parser() -> argparse.ArgumentParser:
     # SUPPRESS: without it the subcommand's default False would undo `karel --no-color show`
     show.add_argument("--no-color", action="store_true", default=argparse.SUPPRESS,
                       help="plain ASCII, no colour")
+    ev = sub.add_parser("eval", help="execute a benchmark's commands and score them")
+    ev.add_argument("benchmark", choices=["trainrobots"], help="which benchmark")
+    ev.add_argument("dir", metavar="DIR", help="folder with commands.txt and configuration.txt")
+    ev.add_argument("--predictions", metavar="OUT.jsonl", help="write each command's final board")
+    ev.add_argument("--errors", metavar="ERRORS.txt", help="write each failure with its reading")
+    ev.add_argument("--jobs", type=int, default=1, help="processes to use (default 1)")
     return p
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    from karel_nlu.evaluation import evaluate
+
+    if args.jobs < 1:
+        print("--jobs must be 1 or more", file=sys.stderr)
+        return EXIT_FAIL
+    _, text = evaluate(args.dir, args.predictions, args.errors, args.jobs)
+    print(text)
+    return EXIT_OK
 
 
 def _load(path: str | None):
@@ -54,15 +71,14 @@ def cmd_show(args: argparse.Namespace) -> int:
 
 def cmd_repl(args: argparse.Namespace) -> int:
     world = _load(args.world)
-    from karel_nlu import render
+    from karel_nlu.repl import Repl
 
-    render.print_world(world, color=False if args.no_color else None)
-    return EXIT_OK
+    return Repl(world, color=False if args.no_color else None).run()
 
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    handlers = {"show": cmd_show, None: cmd_repl}
+    handlers = {"show": cmd_show, "eval": cmd_eval, None: cmd_repl}
     try:
         return handlers[args.command](args)
     except FileError as exc:

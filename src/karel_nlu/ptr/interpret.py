@@ -86,26 +86,32 @@ class _Attempt:
         return sum(len(d.plan) for d in self.done)
 
     @property
+    def steps(self) -> int:
+        """How many things had to be moved: fewer is the simpler plan."""
+        return sum(len(d.plan.steps) for d in self.done)
+
+    @property
     def idle(self) -> bool:
-        return self.length == 0
+        """Nothing changed: a reading that asks for what already is, is unlikely."""
+        return bool(self.done) and self.world == self.done[0].world_before
 
 
 def _try(reading: Reading, world: World, memory: Memory, lex: Lexicon, ask: bool,
          choices: dict) -> _Attempt:
     att = _Attempt(reading)
     w, mem = world, memory
+    mentioned: list[str] = []  # things named so far in this instruction ("the other block")
     for pred in reading.predicates:
         p = infer(pred)
-        ctx = Context(w, mem, choices=choices)
+        ctx = Context(w, mem, mentioned=mentioned, choices=choices)
         try:
             intent = schemas.build(p, ctx, lex)
-            if not ask:
-                pass
             plan = planner.plan(w, intent.goal)
         except Ambiguous as exc:
             if not ask and exc.options:
-                # No questions: take the option whose plan is simplest.
-                best = _best_choice(reading, exc, w, mem, lex, choices)
+                # No questions: take the option whose plan is simplest,
+                # trying the whole reading again from the start for each.
+                best = _best_choice(reading, exc, world, memory, lex, choices)
                 if best is not None:
                     return best
             att.error = exc
@@ -135,9 +141,13 @@ def _best_choice(reading: Reading, exc: Ambiguous, world: World, memory: Memory,
     best = None
     for option in exc.options[:12]:
         att = _try(reading, world, memory, lex, False, {**choices, exc.entity: option})
-        if att.error is None and (best is None or att.length < best.length):
+        if att.error is None and (best is None or _simplicity(att) < _simplicity(best)):
             best = att
     return best
+
+
+def _simplicity(att: "_Attempt") -> tuple:
+    return (att.idle, att.steps, att.length)
 
 
 def _destination(d: Done) -> None:
@@ -171,7 +181,7 @@ def _plan_matches(d: Done, option) -> bool:
 
 
 def _rank(att: _Attempt) -> tuple:
-    return (att.reading.cost, att.idle, att.length)
+    return (att.reading.cost, *_simplicity(att))
 
 
 _ERROR_ORDER = {"ambiguous": 0, "impossible": 1, "no_plan": 2, "action": 3, "no_referent": 4, "incomplete": 5}

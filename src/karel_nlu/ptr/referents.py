@@ -84,6 +84,7 @@ def ground(e: Entity, ctx: Context) -> Grounding:
         return Grounding(e, (ctx.choices[e],), "one")
     cands = candidates(e, ctx)
     mode, count = _mode(e)
+    _note_landmarks(e, cands, ctx)
     if not cands:
         raise GroundingError(no_referent_message(e, ctx))
     if mode == "one" and len(cands) > 1:
@@ -92,6 +93,20 @@ def ground(e: Entity, ctx: Context) -> Grounding:
         raise GroundingError(f"I see only {len(cands)} {_noun(e, len(cands))} "
                              f"{_matching(e)}, not {count}.")
     return Grounding(e, tuple(cands), mode, count)
+
+
+def _note_landmarks(e: Entity, cands: list[Referent], ctx: Context) -> None:
+    """The things a description leans on count as mentioned: after "the
+    pyramid on the blue block", "the other blue block" is another one."""
+    things = [c for c in cands if isinstance(c, str)]
+    for r in e.relations:
+        if r.concept in _SUPERLATIVE_RELATIONS or r.concept in ("of", "member", "part of"):
+            continue
+        for lm in _landmarks(r, ctx):
+            if isinstance(lm, str) and any(spatial.holds(ctx.world, r.concept, t, lm) for t in things):
+                if lm not in ctx.mentioned:
+                    ctx.mentioned.append(lm)
+    ctx.mentioned.extend(t for t in things[:1] if t not in ctx.mentioned)
 
 
 def _mode(e: Entity) -> tuple[str, int]:
@@ -354,8 +369,8 @@ def _superlative(name: str, pool: list[Referent], ctx: Context) -> list[Referent
         return _extreme(pool, lambda r: sign * _level(world, r))
     if name in ("nearest", "farthest"):
         sign = 1 if name == "nearest" else -1
-        anchor = ctx.trajector if ctx.trajector and ctx.trajector in world.things else ROBOT
-        return _extreme([r for r in pool if r != anchor], lambda r: sign * spatial.distance(world, r, anchor))
+        # "the nearest block": nearest to the robot (to "you").
+        return _extreme(pool, lambda r: sign * spatial.distance(world, r, ROBOT))
     if name in ("biggest", "smallest"):
         sign = -1 if name == "biggest" else 1
         return _extreme(pool, lambda r: sign * _bulk(world, r))

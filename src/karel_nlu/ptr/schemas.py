@@ -44,6 +44,8 @@ class Intent:
 
 
 def schema_of(p: Predicate, lex: Lexicon) -> str:
+    if p.verb == "fragment":
+        return "fragment"
     if len(p.base) > 1:
         return "keep" if "hold" in p.base else lex.atomic.get(p.base[-1], "place")
     return lex.atomic.get(p.base[0] if p.base else p.verb, "place")
@@ -150,9 +152,19 @@ def _to_entity(e: Entity, mover: str | None, ctx: Context, travel: bool) -> list
                        spatial.places(world, "at", lm, mover))
         elif isinstance(lm, str) and physics.is_container(world.things[lm]) and not travel:
             out.extend(spatial.places(world, "in", lm, mover))
+        elif not travel and _supports(world, lm, mover):
+            # "place it to the blue block": onto it, where it can hold things
+            out.extend(spatial.places(world, "on", lm, mover))
         else:
             out.extend(spatial.places(world, "next to", lm, mover))
     return out
+
+
+def _supports(world: World, lm, mover: str | None) -> bool:
+    top = spatial.members(world, lm)[-1] if spatial.members(world, lm) else None
+    if top is None or mover is None:
+        return False
+    return physics.support_problem(world.things[top], world.things[mover]) is None
 
 
 def _direction(concept: str, mover: str | None, ctx: Context, n: int | None, travel: bool) -> list[Target]:
@@ -163,9 +175,12 @@ def _direction(concept: str, mover: str | None, ctx: Context, n: int | None, tra
     if concept == "up":
         raise Impossible("Up where? Things cannot float.") if not travel else None
     origin = world.robot.cell if travel or mover is None or world.is_held(mover) else world.cell_of(mover)
-    if concept in ("front", "back") and world.view is View.TOP:
-        forward = world.robot.facing if world.robot.kind == "karel" else Heading.SOUTH
-        step = forward.delta if concept == "front" else forward.opposite.delta
+    if concept in ("front", "back") and travel:
+        # Karel's own forward is where it faces; things go forward as the
+        # viewer sees them (north in a top view), like "in front of".
+        step = world.robot.facing.delta if concept == "front" else world.robot.facing.opposite.delta
+        if world.view is View.SIDE:
+            step = (step[0], step[1])
     else:
         step = spatial.direction_delta(world, concept)
     if step is None:
@@ -391,7 +406,11 @@ def _collect(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
     return _take(Predicate("lift", object=obj, base=("lift",)), obj, ctx)
 
 
-_SCHEMAS = {"take": _take, "keep": _keep, "place": _place, "drop": _drop, "travel": _travel, "turn": _turn,
+def _fragment(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
+    raise Incomplete(f"What should I do with {obj.text() if obj else 'that'}?")
+
+
+_SCHEMAS = {"fragment": _fragment, "take": _take, "keep": _keep, "place": _place, "drop": _drop, "travel": _travel, "turn": _turn,
             "release": _release, "grasp": _grasp, "create": _create, "align": _align, "collect": _collect}
 
 _ = Group

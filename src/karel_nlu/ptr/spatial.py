@@ -94,11 +94,11 @@ def point(world: World, lm: Landmark) -> tuple[float, float]:
 
 
 def robot_base(world: World) -> tuple[float, float] | None:
-    """Where an arm is mounted: off the board behind its back edge, facing
-    the person at the front. "Nearest to you" is measured from there; a
-    walking Karel is simply where it stands."""
+    """Where an arm is mounted: off the board, by the middle of its south
+    (back) edge, looking north across it. "Nearest to you" is measured from
+    there; a walking Karel is simply where it stands."""
     if world.robot.kind == "arm" and world.view is View.TOP:
-        return ((world.width + 1) / 2, world.depth + 1)
+        return ((world.width + 1) / 2, 0)
     return None
 
 
@@ -141,8 +141,8 @@ def region(world: World, noun: str, positions: tuple[str, ...] = ()) -> list[Pla
     if noun == "board":
         return [Place(frozenset(world.cells()), "the board")]
     if noun == "corner":
-        corners = {(1, 1): {"left", "front", "west", "south"}, (w, 1): {"right", "front", "east", "south"},
-                   (1, d): {"left", "back", "west", "north"}, (w, d): {"right", "back", "east", "north"}}
+        corners = {(1, 1): {"left", "back", "west", "south"}, (w, 1): {"right", "back", "east", "south"},
+                   (1, d): {"left", "front", "west", "north"}, (w, d): {"right", "front", "east", "north"}}
         if side:
             corners = {(1, 1): {"left", "west", "front", "back"}, (w, 1): {"right", "east", "front", "back"}}
         out = [Place(frozenset([c]), _corner_name(tags)) for c, tags in corners.items() if pos <= tags]
@@ -160,7 +160,9 @@ def region(world: World, noun: str, positions: tuple[str, ...] = ()) -> list[Pla
 
 
 def _corner_name(tags: set[str]) -> str:
-    fb = "back" if "back" in tags else "front"
+    if "north" not in tags and "south" not in tags:
+        return f"the {'left' if 'left' in tags else 'right'} corner"
+    fb = "top" if "north" in tags else "bottom"
     lr = "left" if "left" in tags else "right"
     return f"the {fb} {lr} corner"
 
@@ -175,7 +177,7 @@ def _unique(places: list[Place]) -> list[Place]:
 
 
 _EDGE_TAGS = {"the left edge": {"left", "west"}, "the right edge": {"right", "east"},
-              "the front edge": {"front", "south"}, "the back edge": {"back", "north"}}
+              "the top edge": {"front", "north"}, "the bottom edge": {"back", "south"}}
 
 
 def _edges(world: World) -> list[Place]:
@@ -185,8 +187,8 @@ def _edges(world: World) -> list[Place]:
         "the right edge": frozenset((w, y) for y in range(1, d + 1)),
     }
     if world.view is not View.SIDE:
-        edges["the front edge"] = frozenset((x, 1) for x in range(1, w + 1))
-        edges["the back edge"] = frozenset((x, d) for x in range(1, w + 1))
+        edges["the bottom edge"] = frozenset((x, 1) for x in range(1, w + 1))
+        edges["the top edge"] = frozenset((x, d) for x in range(1, w + 1))
     return [Place(c, n) for n, c in edges.items()]
 
 
@@ -202,8 +204,8 @@ def _halves(world: World) -> dict[str, Place]:
     out = {"left": Place(frozenset(c for c in cells if c[0] <= w / 2), "the left half"),
            "right": Place(frozenset(c for c in cells if c[0] > w / 2), "the right half")}
     if world.view is not View.SIDE:
-        out["back"] = Place(frozenset(c for c in cells if c[1] > d / 2), "the back half")
-        out["front"] = Place(frozenset(c for c in cells if c[1] <= d / 2), "the front half")
+        out["front"] = Place(frozenset(c for c in cells if c[1] > d / 2), "the top half")
+        out["back"] = Place(frozenset(c for c in cells if c[1] <= d / 2), "the bottom half")
     return out
 
 
@@ -302,17 +304,19 @@ def _row_free(world: World) -> bool:
 
 
 def _front(world: World, x: str, lm: Landmark) -> bool:
-    if world.view is View.SIDE:
-        return _toward_robot(world, x, lm, 1)
-    dx, dy = _dxdy(world, x, lm)
-    return dy < 0
-
-
-def _back(world: World, x: str, lm: Landmark) -> bool:
+    """In front of: beyond the landmark, seen from the viewer (north of it
+    in a top view; ahead of it along the robot's heading in a side view)."""
     if world.view is View.SIDE:
         return _toward_robot(world, x, lm, -1)
     dx, dy = _dxdy(world, x, lm)
     return dy > 0
+
+
+def _back(world: World, x: str, lm: Landmark) -> bool:
+    if world.view is View.SIDE:
+        return _toward_robot(world, x, lm, 1)
+    dx, dy = _dxdy(world, x, lm)
+    return dy < 0
 
 
 def _toward_robot(world: World, x: str, lm: Landmark, sign: int) -> bool:
@@ -426,7 +430,7 @@ def direction_delta(world: World, concept: str) -> Cell | None:
     side = world.view is View.SIDE
     table = {"left": (-1, 0), "right": (1, 0), "west": (-1, 0), "east": (1, 0)}
     if not side:
-        table.update({"front": (0, -1), "back": (0, 1), "north": (0, 1), "south": (0, -1)})
+        table.update({"front": (0, 1), "back": (0, -1), "north": (0, 1), "south": (0, -1)})
     else:
         toward = 1 if world.robot.facing.value == "east" else -1
         table.update({"front": (toward, 0), "back": (-toward, 0)})

@@ -18,6 +18,8 @@ RULES_TEXT = """
 # --- utterances: commands in sequence, and questions
 ROOT -> CMDS                    : first
 ROOT -> CONJ CMDS               : second
+ROOT -> NP                      : fragment
+ROOT -> NP CONJ                 : fragment
 CMDS -> CMD                     : seq_one
 CMDS -> CMD CONJ                : seq_one
 CMDS -> CMD CONJ CMDS           : seq_cons

@@ -89,6 +89,13 @@ class Actions:
         return d
 
     @staticmethod
+    def fragment(np, *rest):
+        """A bare noun phrase: the answer to "Which box do you mean?"."""
+        if not isinstance(np, Entity) or (rest and rest[0].text not in (".", ",", "!")):
+            return None
+        return Sequence((Predicate("fragment", object=np),))
+
+    @staticmethod
     def seq_one(cmd, *rest):
         if rest and not _is_separator(rest[0]):
             return None
@@ -122,7 +129,10 @@ class Actions:
                 return None
         frame = ("object " if obj is not None else "") + ("goal" if goal is not None else "")
         frame = frame.strip() or "none"
-        extra = 0
+        # A verb's frames are listed usual first; another allowed frame costs a
+        # little, so "pick up the block on the table" reads the PP as part of
+        # the object, not as where to take it.
+        extra = 0 if frame == verb.frames[0] or frame not in verb.frames else 0.5
         if frame not in verb.frames:
             # "put the ball" is incomplete, not meaningless: the PTR asks where.
             if frame == "object" and "object goal" in verb.frames:
@@ -390,11 +400,9 @@ class Actions:
     def np_of(np: Entity, of: Lex, other: Entity):
         """"the corner of the board", "a stack of blocks", "the top of the tower"."""
         if np.kind in ("region", "cell"):
-            if other.kind == "board":
-                return np
-            if other.kind in _THING_KINDS or other.kind == "group":
-                return np.with_(relations=np.relations + (Relation("part of", (other,)),))
-            return None
+            # "the corner of the board"; a side of a thing ("the top of the
+            # block") is a relation phrase of its own, never this.
+            return np if other.kind == "board" else None
         if np.kind == "group" and other.kind in _THING_KINDS and other.plural:
             return np.with_(relations=np.relations + (Relation("of", (other,)),))
         return None

@@ -12,18 +12,19 @@ the board). Colours are the `letter`s of knowledge/colors.yaml (B C R Y G M
 X W; X is gray); type 1 is a cube (our "block"), 2 a prism ("pyramid"). A
 block exactly at the gripper's position is held, whatever the O/C flag says.
 
-Orientation. The world is laid out as the person giving the commands sees
-the board, standing at its front edge. The data puts the front (near the
-speaker) at file x = 7 and the back at x = 0, the speaker's left at file
-y = 7 and the right at y = 0. Our worlds grow x to the east and y to the
-north and the viewer stands at the south edge looking north (left = west,
-front = south), so with 1-based cells on the 8x8 board:
+Orientation. The world is laid out as the robot arm sees the board: the
+arm stands at the file's x = 0 edge, facing x = 7. The commands show it:
+"forward" moves blocks towards x = 7, "in front of", "top", "far" all point
+that way, "back", "bottom" and "nearest to you" point to x = 0, and the
+speaker's "left" is y = 7. Our worlds grow x to the east and y to the
+north, so the arm stands at the south edge facing north (front = north,
+left = west), with 1-based cells on the 8x8 board:
 
-    world (x, y) = (8 - file_y, 8 - file_x)      level = file z
-    file  (x, y) = (8 - world_y, 8 - world_x)
+    world (x, y) = (8 - file_y, file_x + 1)      level = file z
+    file  (x, y) = (world_y - 1, 8 - world_x)
 
-File (0, 7), back left, is world (1, 8), the north-west corner; file (7, 0),
-front right, is world (8, 1), the south-east corner.
+File (7, 7), the far left ("top left") corner, is world (1, 8), the
+north-west corner; file (0, 0), back right, is world (8, 1), south-east.
 
 Written boards are one configuration with LF line endings and tab-separated
 fields, blocks sorted by (x, y, z) as the data set lists them. Its header is
@@ -83,12 +84,12 @@ class Board:
 # ----- orientation ------------------------------------------------------------------
 def to_world(file_x: int, file_y: int) -> Cell:
     """The world cell of a file position (see the module docstring)."""
-    return (SIDE - file_y, SIDE - file_x)
+    return (SIDE - file_y, file_x + 1)
 
 
 def to_file(cell: Cell) -> tuple[int, int]:
     """The file's (x, y) of a world cell: the inverse of `to_world`."""
-    return (SIDE - cell[1], SIDE - cell[0])
+    return (cell[1] - 1, SIDE - cell[0])
 
 
 def _colors() -> dict[str, str]:
@@ -273,8 +274,10 @@ def board_to_world(board: Board, name: str = NAME_PREFIX) -> World:
     gx, gy, gz = board.gripper
     robot = Robot(cell=to_world(gx, gy), facing=Heading.NORTH, level=gz, holding=holding,
                   name="the arm", kind="arm", gripper_open=board.open)
+    # People call the cubes of these boards boxes and the board a table;
+    # the boards hold no boxes or tables of their own.
     world = World(name=name, size=(SIDE, SIDE), robot=robot, things=things, stacks=stacks,
-                  view=View.TOP)
+                  view=View.TOP, words={"box": "block"})
     problems = physics.world_problems(world)
     if problems:  # board_problems covers these; a guard in case the laws grow
         raise KarelError(f"{name}: {problems[0]}")
