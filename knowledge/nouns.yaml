@@ -29,4 +29,5 @@ nouns:
   here: {words: [here, "this place", "this spot", "where you are"], kind: here}
 
 # Units of distance, for measures like "two squares to the left".
-units: {words: [square, step, space, cell, tile, block, place, position, unit, spot, column, row, field, time]}
+units: {words: [square, step, space, cell, tile, block, place, position, unit, spot, column, row, field, time,
+               grid, box, square space]}

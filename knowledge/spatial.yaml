@@ -52,13 +52,14 @@ relations:
   left: {words: [left, "left of", "left to", "left from", "on the left of", "on the left side of",
                  "to the left side of", "on the left hand side of", "to the left hand side of",
                  "the left side of", "left side of", "the left of", leftwards, leftward, "to the left",
-                 "to the left of", "on the left", "to left", "to left of", "on left of", "on left side of"],
+                 "to the left of", "on the left", "to left", "to left of", "on left of", "on left side of", "on left",
+                 "in the left", "at the left"],
          concept: left, direction: true}
   right: {words: [right, "right of", "right to", "right from", "on the right of", "on the right side of",
                   "to the right side of", "on the right hand side of", "to the right hand side of",
                   "the right side of", "right side of", "the right of", rightwards, rightward,
                   "to the right", "to the right of", "on the right", "to right", "to right of",
-                  "on right of", "on right side of"],
+                  "on right of", "on right side of", "on right", "in the right", "at the right"],
           concept: right, direction: true}
   next to: {words: ["next to", "adjacent to", "by the side of", "alongside"], concept: next to}
   centre: {words: ["in the centre of", "in the center of", "in the middle of", "at the centre of",

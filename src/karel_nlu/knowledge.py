@@ -41,6 +41,7 @@ class Color:
     words: tuple[str, ...]
     style: str
     letter: str | None
+    similar: tuple[str, ...] = ()  # colours it is easily taken for
 
 
 class Checker:
@@ -137,9 +138,13 @@ def _read_colors(data: Map, c: Checker) -> dict[str, Color]:
     for name, spec in colors.items():
         what = f"colour '{name}'"
         spec = c.mapping(spec, colors.key_line(name), what)
-        c.keys(spec, {"words", "style", "letter"}, what)
+        c.keys(spec, {"words", "style", "letter", "similar"}, what)
         out[name] = Color(name, c.words(spec, "words", what), c.text(spec, "style", name) or name,
-                          c.text(spec, "letter", None))
+                          c.text(spec, "letter", None), c.words(spec, "similar", what, required=False))
+    for col in out.values():
+        for other in col.similar:
+            if other not in out:
+                raise c.fail(colors[col.name].key_line("similar"), f"'similar' names unknown colour '{other}'")
     return out
 
 

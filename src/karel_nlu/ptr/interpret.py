@@ -101,9 +101,11 @@ def _try(reading: Reading, world: World, memory: Memory, lex: Lexicon, ask: bool
     att = _Attempt(reading)
     w, mem = world, memory
     mentioned: list[str] = []  # things named so far in this instruction ("the other block")
-    for pred in reading.predicates:
+    preds = reading.predicates
+    for k, pred in enumerate(preds):
         p = infer(pred)
-        ctx = Context(w, mem, mentioned=mentioned, choices=choices)
+        then_it = k + 1 < len(preds) and _acts_on_it(preds[k + 1])
+        ctx = Context(w, mem, mentioned=mentioned, choices=choices, then_it=then_it)
         try:
             intent = schemas.build(p, ctx, lex)
             plan = planner.plan(w, intent.goal)
@@ -134,6 +136,11 @@ def _try(reading: Reading, world: World, memory: Memory, lex: Lexicon, ask: bool
         att.guesses.extend(ctx.guesses)
     att.world, att.memory = w, mem
     return att
+
+
+def _acts_on_it(p: Predicate) -> bool:
+    o = p.object
+    return o is not None and o.pronoun in ("it", "that") and o.kind == "thing"
 
 
 def _best_choice(reading: Reading, exc: Ambiguous, world: World, memory: Memory, lex: Lexicon,

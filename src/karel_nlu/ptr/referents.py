@@ -47,6 +47,7 @@ class Context:
     trajector: str | None = None  # the thing being moved, for "the nearest block"
     guesses: list[str] = field(default_factory=list)  # "By 'it', I assume you mean ..."
     choices: dict = field(default_factory=dict)  # entity -> chosen referent (after a question)
+    then_it: bool = False  # the next command of the sentence acts on "it"
 
 
 @dataclass(frozen=True)
@@ -73,8 +74,14 @@ def things_of(world: World, kind: str) -> list[str]:
 
 
 def columns(world: World) -> list[Group]:
-    """Every stack of two or more things, as a group."""
-    return [Group(s) for c, s in sorted(world.stacks.items()) if len(s) >= 2]
+    """Every stack of two or more things standing on the floor, as a group:
+    whole columns and their lower parts ("the red and green tower" under the
+    pyramid on top of it), tallest first."""
+    out = []
+    for c, s in sorted(world.stacks.items()):
+        for n in range(len(s), 1, -1):
+            out.append(Group(s[:n]))
+    return out
 
 
 # ----- the main entry ------------------------------------------------------------
@@ -141,21 +148,37 @@ def candidates(e: Entity, ctx: Context) -> list[Referent]:
         return _places(e, kind, ctx)
     if kind == "conj":
         return _conj(e, ctx)
+    pool = _pool(e, kind, ctx)
+    if not pool and e.colors:
+        # Nothing of that colour: people call a white block grey, a cyan one
+        # blue. Try the colours the knowledge base says look alike.
+        similar = tuple(dict.fromkeys(c2 for c in e.colors for c2 in _similar(c)))
+        if similar:
+            pool = _pool(e.with_(colors=similar), kind, ctx)
+    return _pick(e, pool, ctx)
+
+
+def _similar(color: str) -> tuple[str, ...]:
+    from karel_nlu.knowledge import knowledge
+
+    c = knowledge().colors.get(color)
+    return c.similar if c else ()
+
+
+def _pool(e: Entity, kind: str, ctx: Context) -> list[Referent]:
+    world = ctx.world
     if kind == "group":
         pool: list[Referent] = _groups(e, ctx)
     elif len(e.colors) > 1:
         # "the red and blue block": one block cannot be two colours, so
         # people mean the stack of a red and a blue block.
-        pool = _groups(e.with_(relations=()), ctx, member_kind=kind) + []
-        pool = [g for g in pool if _relations_hold(g, e.relations, ctx)]
-        return _pick(e, pool, ctx)
+        pool = _groups(e.with_(relations=()), ctx, member_kind=kind)
     else:
         pool = [t for t in things_of(world, kind) if _fits(t, e, ctx)]
         if e.plural and e.det in ("the", None) and kind != "thing":
             # "on top of the red blocks": the stack they form, too.
             pool = pool + [g for g in _member_groups(pool, world)]
-    pool = [r for r in pool if _relations_hold(r, e.relations, ctx)]
-    return _pick(e, pool, ctx)
+    return [r for r in pool if _relations_hold(r, e.relations, ctx)]
 
 
 def _pronoun(e: Entity, ctx: Context) -> list[Referent]:
@@ -282,6 +305,8 @@ def _place_relation(p: Place, r: Relation, ctx: Context) -> bool:
 
 
 _SUPERLATIVE_RELATIONS = ("nearest", "farthest")
+# Relations that pick among the candidates rather than test each one.
+_POOL_RELATIONS = _SUPERLATIVE_RELATIONS + ("near",)
 
 
 def _landmarks(r: Relation, ctx: Context) -> list[Referent]:
@@ -301,11 +326,13 @@ def _relations_hold(ref: Referent, relations: tuple[Relation, ...], ctx: Context
     if x is None:
         return not relations
     for r in relations:
-        if r.concept in _SUPERLATIVE_RELATIONS or r.concept in ("of", "member", "part of"):
+        if r.concept in _POOL_RELATIONS or r.concept in ("of", "member", "part of") or not r.landmarks:
             continue
         lms = _landmarks(r, ctx)
         if r.concept == "between":
             ok = len(lms) >= 2 and any(spatial.between(world, x, a, b) for a in lms for b in lms if a != b)
+        elif r.concept in ("from", "in") and any(isinstance(lm, Group) and x in lm.ids for lm in lms):
+            ok = True  # "a blue block from the blue tower": one of its members
         elif isinstance(ref, Group) and r.concept in ("on", "above", "from"):
             ok = any(spatial.holds(world, r.concept, ref.ids[0], lm) for lm in lms)
         else:
@@ -317,9 +344,35 @@ def _relations_hold(ref: Referent, relations: tuple[Relation, ...], ctx: Context
     return True
 
 
+def _near(pool: list[Referent], lms: list[Referent], ctx: Context) -> list[Referent]:
+    """"Near" is graded: those within two cells if any are, else the nearest."""
+    world = ctx.world
+    dist = []
+    for r in pool:
+        ds = [spatial.distance(world, r, lm) for lm in lms if lm != r and not _overlaps(r, lm)]
+        if ds:
+            dist.append((min(ds), r))
+    close = [r for d, r in dist if d <= 2.01]
+    if close or not dist:
+        return close
+    best = min(d for d, _ in dist)
+    return [r for d, r in dist if d <= best + 1e-9]
+
+
+def _overlaps(r: Referent, lm: Referent) -> bool:
+    return isinstance(r, Group) and isinstance(lm, str) and lm in r.ids
+
+
 # ----- picking among candidates ----------------------------------------------------
 def _pick(e: Entity, pool: list[Referent], ctx: Context) -> list[Referent]:
     world = ctx.world
+    positions = list(e.positions)
+    for r in e.relations:
+        if not r.landmarks and r.concept in _SIDE_SUPERLATIVE:
+            positions.append(r.concept)  # "the green block on the left"
+    for r in e.relations:
+        if r.concept == "near" and r.landmarks and pool:
+            pool = _near(pool, _landmarks(r, ctx), ctx)
     for r in e.relations:
         if r.concept in _SUPERLATIVE_RELATIONS and pool:
             lms = _landmarks(r, ctx)
@@ -329,10 +382,9 @@ def _pick(e: Entity, pool: list[Referent], ctx: Context) -> list[Referent]:
             pool = _extreme(pool, lambda ref: sign * min(spatial.distance(world, _as_lm(ref), lm) for lm in lms))
     if e.superlative and pool:
         pool = _superlative(e.superlative, pool, ctx)
-    if e.positions and pool and e.kind not in ("region",) and len(pool) > 1:
-        for p in e.positions:
-            sup = {"left": "leftmost", "right": "rightmost", "back": "backmost", "front": "frontmost",
-                   "east": "rightmost", "west": "leftmost"}.get(p)
+    if positions and pool and e.kind not in ("region",) and len(pool) > 1:
+        for p in positions:
+            sup = _SIDE_SUPERLATIVE.get(p)
             if sup:
                 pool = _superlative(sup, pool, ctx)
     if e.ordinal is not None and pool:
@@ -340,6 +392,10 @@ def _pick(e: Entity, pool: list[Referent], ctx: Context) -> list[Referent]:
         i = e.ordinal - 1 if e.ordinal > 0 else len(ordered) + e.ordinal
         pool = [ordered[i]] if 0 <= i < len(ordered) else []
     return pool
+
+
+_SIDE_SUPERLATIVE = {"left": "leftmost", "right": "rightmost", "back": "backmost", "front": "frontmost",
+                     "east": "rightmost", "west": "leftmost", "north": "frontmost", "south": "backmost"}
 
 
 def _as_lm(ref: Referent) -> Landmark:
@@ -362,7 +418,7 @@ def _superlative(name: str, pool: list[Referent], ctx: Context) -> list[Referent
         sign = 1 if name == "leftmost" else -1
         return _extreme(pool, lambda r: sign * pt(r)[0])
     if name in ("frontmost", "backmost"):
-        sign = 1 if name == "frontmost" else -1
+        sign = -1 if name == "frontmost" else 1  # the front is north, away from the viewer
         return _extreme(pool, lambda r: sign * pt(r)[1])
     if name in ("topmost", "bottommost"):
         sign = -1 if name == "topmost" else 1

@@ -123,6 +123,9 @@ def targets(goal: Predicate | Entity | None, mover: str | None, ctx: Context, tr
         return spatial.between_places(world, opts[0], opts[1])
     if isinstance(goal.goal, Predicate):
         return targets(goal.goal, mover, ctx, travel)
+    if concept in ("above", "below") and n and world.view is View.TOP:
+        # "one square above the pyramid" on a map: north of it.
+        concept = "north" if concept == "above" else "south"
     lm_g = ground(goal.goal, ctx)
     if isinstance(goal.goal, Entity) and goal.goal.kind not in ("robot",):
         ctx.mentioned.extend(r for r in lm_g.options if isinstance(r, str))
@@ -169,11 +172,14 @@ def _supports(world: World, lm, mover: str | None) -> bool:
 
 def _direction(concept: str, mover: str | None, ctx: Context, n: int | None, travel: bool) -> list[Target]:
     world = ctx.world
+    if concept in ("up", "down") and world.view is View.TOP and (n or travel):
+        # On a map, "two squares up" is north, as the picture shows it.
+        concept = "north" if concept == "up" else "south"
     if concept == "down":
         c = world.robot.cell if travel or mover is None or world.is_held(mover) else world.cell_of(mover)
         return [Target(c, spatial.surface(world, c), spatial.surface(world, c))]
-    if concept == "up":
-        raise Impossible("Up where? Things cannot float.") if not travel else None
+    if concept == "up" and not travel:
+        raise Impossible("Up where? Things cannot float.")
     origin = world.robot.cell if travel or mover is None or world.is_held(mover) else world.cell_of(mover)
     if concept in ("front", "back") and travel:
         # Karel's own forward is where it faces; things go forward as the
@@ -240,6 +246,10 @@ def _place(p: Predicate, obj: Entity | None, ctx: Context, keep: bool = False) -
     item = _bag_item(obj, ctx)
     verb = p.word or p.verb
     if p.goal is None:
+        if ctx.then_it and obj is not None:
+            # "Move the red block and place it on the blue one": the first
+            # command only takes the block; the second says where it goes.
+            return _take(Predicate("lift", object=obj, base=("lift",)), obj, ctx)
         raise Incomplete(f"Where should I {verb.split(' ')[0]} {obj.text() if obj else 'it'}?")
     if item is not None:
         return _create(p, obj, ctx, item)
@@ -289,12 +299,25 @@ def _drop(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
         here = world.robot.cell
         t = Target(here, spatial.surface(world, here), spatial.surface(world, here))
         return Intent(Goal(((Created(item, t),),)), "create")
+    if held is not None and _describes(obj, held, ctx):
+        # "drop the cube": the one in the gripper, whatever other cubes there are.
+        return _remember(Intent(Goal(((Released(),),)), "drop", mover=held),
+                         Grounding(obj, (held,), "one"), obj)
     g = ground(obj, ctx)
     if held is not None and held in g.options:
         return _remember(Intent(Goal(((Released(),),)), "drop", mover=held), Grounding(g.entity, (held,), "one"), obj)
     if held is None:
         raise Impossible(f"I am not holding {obj.text()}.")
     raise Impossible(f"I am holding {_name(world, held)}, not {obj.text()}.")
+
+
+def _describes(e: Entity, tid: str, ctx: Context) -> bool:
+    from karel_nlu.ptr.referents import candidates
+
+    try:
+        return tid in candidates(e.with_(det="a"), ctx)
+    except GroundingError:
+        return False
 
 
 def _travel(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:

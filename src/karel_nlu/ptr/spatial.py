@@ -155,8 +155,32 @@ def region(world: World, noun: str, positions: tuple[str, ...] = ()) -> list[Pla
         halves = _halves(world)
         return [p for name, p in halves.items() if name in pos] if pos else list(halves.values())
     if noun in ("row", "column"):
-        return []  # rows and columns need a number ("the third row"): not yet described
+        return _lines(world, noun, pos)
     return []
+
+
+def _lines(world: World, noun: str, pos: set[str]) -> list[Place]:
+    """Rows run east-west and are counted from the viewer (south); columns
+    run north-south and are counted from the left. "The back row" is the one
+    nearest the viewer, "the left column" the westmost."""
+    w, d = world.width, world.depth
+    if noun == "row":
+        rows = {y: Place(frozenset((x, y) for x in range(1, w + 1)), f"row {y}") for y in range(1, d + 1)}
+        if pos & {"back", "south"}:
+            return [rows[1]]
+        if pos & {"front", "north"}:
+            return [rows[d]]
+        if "centre" in pos:
+            return [rows[y] for y in sorted({(d + 1) // 2, d // 2 + 1})]
+        return list(rows.values())
+    cols = {x: Place(frozenset((x, y) for y in range(1, d + 1)), f"column {x}") for x in range(1, w + 1)}
+    if pos & {"left", "west"}:
+        return [cols[1]]
+    if pos & {"right", "east"}:
+        return [cols[w]]
+    if "centre" in pos:
+        return [cols[x] for x in sorted({(w + 1) // 2, w // 2 + 1})]
+    return list(cols.values())
 
 
 def _corner_name(tags: set[str]) -> str:
@@ -224,7 +248,7 @@ def holds(world: World, concept: str, x: str, lm: Landmark) -> bool:
     if isinstance(lm, str) and lm == x:
         return False
     if isinstance(lm, Group) and x in lm.ids:
-        return False
+        return concept in ("in", "from")  # a member of the stack is in it
     test = _TESTS.get(concept)
     return bool(test and test(world, x, lm))
 
@@ -341,7 +365,8 @@ def _neighbours(world: World, c: Cell) -> list[Cell]:
 
 def _next_to(world: World, x: str, lm: Landmark) -> bool:
     if isinstance(lm, Place):
-        return any(world.cell_of(x) in _neighbours(world, c) for c in lm.cells) and not _in_place(world, x, lm)
+        # Next to an edge or a corner is also along it.
+        return _in_place(world, x, lm) or any(world.cell_of(x) in _neighbours(world, c) for c in lm.cells)
     c = cell_of(world, lm)
     return world.cell_of(x) in _neighbours(world, c)
 

@@ -155,13 +155,14 @@ def resolve_one(preds: tuple[Predicate, ...]) -> tuple[Predicate, ...]:
     def fix(e: Entity | None) -> Entity | None:
         if e is None:
             return None
-        rels = tuple(replace(r, landmarks=tuple(fix_any(x) for x in r.landmarks)) for r in e.relations)
-        e = replace(e, relations=rels)
+        # The head noun comes before the nouns of its modifiers, in the
+        # sentence as here: "the red pyramid on the red brick ... the yellow one".
         if e.pronoun == "one" and e.kind == "thing" and last:
             e = replace(e, kind=last[-1], noun=last[-1])
-        elif e.kind not in ("thing", "robot", "speaker", "conj", "cell", "region", "board", "group"):
+        elif e.kind not in ("thing", "robot", "speaker", "conj", "cell", "region", "board", "group", "here"):
             last.append(e.kind)
-        return e
+        rels = tuple(replace(r, landmarks=tuple(fix_any(x) for x in r.landmarks)) for r in e.relations)
+        return replace(e, relations=rels)
 
     def fix_any(x):
         return fix(x) if isinstance(x, Entity) else fix_pred(x)

@@ -53,6 +53,7 @@ NP -> NP0                       : first
 NP -> NP PPM                    : np_rel
 NP -> NP RC                     : np_rel
 NP -> NP OF NP                  : np_of
+NP -> NP CONJ PPM               : np_comma_rel
 NP0 -> DET NOM                  : np_det
 NP0 -> NOM                      : np_bare
 NP0 -> QUANT NOM                : np_quant
@@ -101,7 +102,7 @@ PPM -> FROM NP                  : ppm_from
 PPM -> FROM PPM                 : ppm_from_ppm
 PPM -> PART PPM                 : second
 PPM -> MEAS P NP                : ppm_measure
-PPM -> DIR                      : ppm_dir 1
+PPM -> DIR                      : ppm_dir 0.5
 RC -> REL PPM                   : second
 RC -> REL COP PPM               : third
 RC -> REL PART PPM              : third
@@ -121,6 +122,7 @@ GOAL -> DIR MEAS                : goal_dir_meas
 GOAL -> MEAS PP                 : goal_meas_pp
 GOAL -> TO MEAS DIR             : goal_to_meas_dir 1
 GOAL -> MEAS TO PP              : goal_meas_to_pp
+GOAL -> TO MEAS PP              : goal_to_meas_pp 0.5
 PP -> P NP                      : pp
 PP -> P NP CONJ NP              : pp_two
 MEAS -> NUM UNIT                : meas
@@ -135,7 +137,7 @@ class Rule:
     lhs: str
     rhs: tuple[str, ...]
     action: str
-    cost: int = 0
+    cost: float = 0
 
 
 def parse_rules(text: str) -> list[Rule]:
@@ -147,7 +149,7 @@ def parse_rules(text: str) -> list[Rule]:
         prod, _, sem = line.partition(":")
         lhs, _, rhs = prod.partition("->")
         action, *cost = sem.split()
-        rules.append(Rule(lhs.strip(), tuple(rhs.split()), action, int(cost[0]) if cost else 0))
+        rules.append(Rule(lhs.strip(), tuple(rhs.split()), action, float(cost[0]) if cost else 0))
     return rules
 
 

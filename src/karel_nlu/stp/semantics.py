@@ -309,7 +309,7 @@ class Actions:
     @staticmethod
     def np_num(num: Lex, nom: Entity):
         n = num.value
-        if n is None or not 0 < n <= 100 or nom.kind in ("robot", "speaker"):
+        if n is None or not 0 < n <= 100 or nom.kind in ("robot", "speaker", "cell", "board", "region", "here"):
             return None
         if n > 1 and not nom.plural:
             return [(nom.with_(count=n, det="a", plural=True), 1)]  # "two block": a slip
@@ -474,9 +474,18 @@ class Actions:
 
     @staticmethod
     def ppm_dir(d: Lex):
-        # "the block left" is not English, but "the cube closest to the left"
-        # comes through P NP; a bare direction modifier is kept, at a cost.
-        return None
+        """"the green block on the left": the one furthest that way."""
+        r: Rel = d.value
+        if r.concept not in ("left", "right", "front", "back", "north", "south", "east", "west"):
+            return None
+        if not d.text.startswith(("on ", "in ", "at ")):
+            return None
+        return Relation(r.concept, (), word=r.word)
+
+    @staticmethod
+    def np_comma_rel(np: Entity, comma: Lex, rel: Relation):
+        """"the cyan and red tower, in the top right corner"."""
+        return Actions.np_rel(np, rel) if comma.text == "," else None
 
     @staticmethod
     def rc_held(*parts):
@@ -532,6 +541,10 @@ class Actions:
     @staticmethod
     def goal_to_meas_dir(t: Lex, m: Measure, d: Lex):
         return Actions.goal_meas_dir(m, d)
+
+    @staticmethod
+    def goal_to_meas_pp(t: Lex, m: Measure, pp: Predicate):
+        return _with_measure(pp, m)
 
     @staticmethod
     def goal_meas_to_pp(m: Measure, t: Lex, pp: Predicate):
