@@ -82,8 +82,7 @@ relations:
   overlap: {words: ["overlapping with", "overlapping"], concept: overlap}
   # --- support and containment
   on: {words: ["on", onto, "on to", "on top of", "on the top of", atop, upon, "to the top of",
-               "at the top of", "on top off", "top of", "onto the top of", "to top of", "the top of",
-               "on top"],
+               "at the top of", "on top off", "top of", "onto the top of", "to top of", "the top of"],
        concept: on}
   in: {words: [in, into, inside, within, "inside of", "in to"], concept: in}
   near: {words: [near, "near to", "close to", nearby, "in the vicinity of"], concept: near}

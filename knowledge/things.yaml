@@ -14,7 +14,7 @@
 #   glyph:      how the renderer draws it (ascii: when colour and Unicode are off)
 types:
   block:
-    words: [block, cube, brick, slab]
+    words: [block, cube, brick, slab, square]
     supports: all
     pickable: true
     solid: true

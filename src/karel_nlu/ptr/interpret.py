@@ -146,7 +146,10 @@ def _acts_on_it(p: Predicate) -> bool:
 def _best_choice(reading: Reading, exc: Ambiguous, world: World, memory: Memory, lex: Lexicon,
                  choices: dict) -> _Attempt | None:
     best = None
-    for option in exc.options[:12]:
+    # Things free to take come first; the choice is among at most 24.
+    def free(o) -> int:
+        return 0 if isinstance(o, str) and world.above(o) is None and not world.is_held(o) else 1
+    for option in sorted(exc.options, key=free)[:24]:
         att = _try(reading, world, memory, lex, False, {**choices, exc.entity: option})
         if att.error is None and (best is None or _simplicity(att) < _simplicity(best)):
             best = att
@@ -154,7 +157,9 @@ def _best_choice(reading: Reading, exc: Ambiguous, world: World, memory: Memory,
 
 
 def _simplicity(att: "_Attempt") -> tuple:
-    return (att.idle, att.steps, att.length)
+    indirect = sum(1 for d in att.done for o in d.intent.goal.options[:1] for lit in o
+                   if getattr(getattr(lit, "target", None), "indirect", False))
+    return (att.idle, indirect, att.steps, att.length)
 
 
 def _destination(d: Done) -> None:

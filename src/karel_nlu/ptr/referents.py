@@ -89,7 +89,7 @@ def ground(e: Entity, ctx: Context) -> Grounding:
     """What the description means in ctx.world, with how many it asks for."""
     if e in ctx.choices:
         return Grounding(e, (ctx.choices[e],), "one")
-    cands = candidates(e, ctx)
+    cands = _whole(candidates(e, ctx), ctx.world)
     mode, count = _mode(e)
     _note_landmarks(e, cands, ctx)
     if not cands:
@@ -165,14 +165,25 @@ def _similar(color: str) -> tuple[str, ...]:
     return c.similar if c else ()
 
 
+def _whole(pool: list[Referent], world: World) -> list[Referent]:
+    """A tower is a whole column when one fits; its lower part only if not
+    ("the red and green tower" under a pyramid)."""
+    groups = [g for g in pool if isinstance(g, Group)]
+    if len(groups) < 2 or len(groups) != len(pool):
+        return pool
+    whole = [g for g in groups if world.stack(world.cell_of(g.ids[0])) == g.ids]
+    return whole or pool
+
+
 def _pool(e: Entity, kind: str, ctx: Context) -> list[Referent]:
     world = ctx.world
     if kind == "group":
-        pool: list[Referent] = _groups(e, ctx)
-    elif len(e.colors) > 1:
+        return [r for r in _groups(e, ctx) if _relations_hold(r, e.relations, ctx)]
+    if len(e.colors) > 1:
         # "the red and blue block": one block cannot be two colours, so
         # people mean the stack of a red and a blue block.
-        pool = _groups(e.with_(relations=()), ctx, member_kind=kind)
+        pool: list[Referent] = _groups(e.with_(relations=()), ctx, member_kind=kind)
+        return [r for r in pool if _relations_hold(r, e.relations, ctx)]
     else:
         pool = [t for t in things_of(world, kind) if _fits(t, e, ctx)]
         if e.plural and e.det in ("the", None) and kind != "thing":
@@ -268,6 +279,8 @@ def _member_groups(ids: list[str], world: World) -> list[Group]:
 
 def _places(e: Entity, kind: str, ctx: Context) -> list[Referent]:
     world = ctx.world
+    if e.colors or e.size:
+        return []  # "the red square" is a red block, not a tile
     if e.cell is not None:
         coords = (e.cell.x, e.cell.y)
         cell, level = world.from_display(coords)
@@ -373,6 +386,15 @@ def _pick(e: Entity, pool: list[Referent], ctx: Context) -> list[Referent]:
     for r in e.relations:
         if r.concept == "near" and r.landmarks and pool:
             pool = _near(pool, _landmarks(r, ctx), ctx)
+        elif r.concept in _DIRECTIONS and r.landmarks and pool and not e.plural and e.det != "all":
+            # "the blue block left of the prism": of those on that side, the
+            # one just beside it.
+            lms = _landmarks(r, ctx)
+            pool = _extreme(pool, lambda ref: min(spatial.distance(world, ref, lm) for lm in lms))
+        elif r.concept == "above" and r.landmarks and pool and len(pool) > 1:
+            lms = _landmarks(r, ctx)
+            direct = [ref for ref in pool if any(spatial.holds(world, "on", _bottom(ref), lm) for lm in lms)]
+            pool = direct or pool
     for r in e.relations:
         if r.concept in _SUPERLATIVE_RELATIONS and pool:
             lms = _landmarks(r, ctx)
@@ -392,6 +414,13 @@ def _pick(e: Entity, pool: list[Referent], ctx: Context) -> list[Referent]:
         i = e.ordinal - 1 if e.ordinal > 0 else len(ordered) + e.ordinal
         pool = [ordered[i]] if 0 <= i < len(ordered) else []
     return pool
+
+
+_DIRECTIONS = ("left", "right", "front", "back", "north", "south", "east", "west")
+
+
+def _bottom(ref: Referent) -> str:
+    return ref.ids[0] if isinstance(ref, Group) else ref  # type: ignore[return-value]
 
 
 _SIDE_SUPERLATIVE = {"left": "leftmost", "right": "rightmost", "back": "backmost", "front": "frontmost",
@@ -425,7 +454,11 @@ def _superlative(name: str, pool: list[Referent], ctx: Context) -> list[Referent
         return _extreme(pool, lambda r: sign * _level(world, r))
     if name in ("nearest", "farthest"):
         sign = 1 if name == "nearest" else -1
-        # "the nearest block": nearest to the robot (to "you").
+        # "the nearest block": nearest to the thing being moved, if one is;
+        # else (and between equals) nearest to the robot, to "you".
+        t = ctx.trajector if ctx.trajector in world.things and not world.is_held(ctx.trajector or "") else None
+        if t is not None:
+            pool = _extreme([r for r in pool if r != t], lambda r: sign * spatial.distance(world, r, t))
         return _extreme(pool, lambda r: sign * spatial.distance(world, r, ROBOT))
     if name in ("biggest", "smallest"):
         sign = -1 if name == "biggest" else 1

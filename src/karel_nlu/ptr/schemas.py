@@ -133,6 +133,10 @@ def targets(goal: Predicate | Entity | None, mover: str | None, ctx: Context, tr
     for lm in lm_g.options:
         if isinstance(lm, str) and lm == mover:
             continue
+        if isinstance(lm, Place) and lm.name == "the board" and concept in _DIRECTION_CONCEPTS:
+            return _direction(concept, mover, ctx, n, travel)  # "three squares right of the board"
+        if mover and concept in ("on", "above", "to") and _same_column(world, lm, mover):
+            continue  # on top of its own stack is where it is
         if concept in ("below",):
             raise Impossible(f"I can't put something under {_name(world, lm)}: it would have to be lifted.")
         if concept == "in" and isinstance(lm, str) and not physics.is_container(world.things[lm]):
@@ -161,6 +165,15 @@ def _to_entity(e: Entity, mover: str | None, ctx: Context, travel: bool) -> list
         else:
             out.extend(spatial.places(world, "next to", lm, mover))
     return out
+
+
+_DIRECTION_CONCEPTS = ("left", "right", "front", "back", "north", "south", "east", "west")
+
+
+def _same_column(world: World, lm, mover: str) -> bool:
+    if isinstance(lm, (Place, type(ROBOT))) or world.is_held(mover):
+        return False
+    return spatial.cell_of(world, lm) == world.cell_of(mover) and mover in world.stack(world.cell_of(mover))
 
 
 def _supports(world: World, lm, mover: str | None) -> bool:

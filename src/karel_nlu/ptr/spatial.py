@@ -59,6 +59,7 @@ class Target:
     exact: tuple[int, int]
     into: str | None = None
     onto: str | None = None  # the thing it must rest on directly, if the concept says so
+    indirect: bool = False  # "above" a covered thing: on top of what covers it
 
 
 # ----- positions ------------------------------------------------------------------
@@ -110,7 +111,12 @@ def _centre_cell(cells: frozenset[Cell]) -> Cell:
 
 
 def distance(world: World, a: Landmark, b: Landmark) -> float:
-    """Euclidean distance between landmarks; to a region, from its nearest cell."""
+    """Euclidean distance between landmarks; to a region, from its nearest
+    cell; to an arm, from the edge it stands at (its base spans it)."""
+    if a is ROBOT:
+        a, b = b, a
+    if b is ROBOT and robot_base(world) is not None:
+        return point(world, a)[1]
     if isinstance(b, Place) and not isinstance(a, Place):
         a, b = b, a
     if isinstance(a, Place):
@@ -249,6 +255,9 @@ def holds(world: World, concept: str, x: str, lm: Landmark) -> bool:
         return False
     if isinstance(lm, Group) and x in lm.ids:
         return concept in ("in", "from")  # a member of the stack is in it
+    if isinstance(lm, Place) and lm.name == "the board":
+        # "the pyramid on the floor" stands on it; "from the board" is anywhere on it
+        return on_floor(world, x) if concept in ("at", "on", "above") else concept in ("from", "in")
     test = _TESTS.get(concept)
     return bool(test and test(world, x, lm))
 
@@ -257,10 +266,14 @@ def _in_place(world: World, x: str, lm: Landmark) -> bool:
     return isinstance(lm, Place) and world.cell_of(x) in lm.cells
 
 
+def on_floor(world: World, x: str) -> bool:
+    return world.below(x) is None and world.container_of(x) is None and not world.is_held(x)
+
+
 def _on(world: World, x: str, lm: Landmark) -> bool:
     if isinstance(lm, Place):
         if lm.name == "the board":
-            return world.below(x) is None and world.container_of(x) is None and not world.is_held(x)
+            return on_floor(world, x)
         return _in_place(world, x, lm)
     if isinstance(lm, Group):
         return world.below(x) == lm.ids[-1]
@@ -305,26 +318,15 @@ def _at(world: World, x: str, lm: Landmark) -> bool:
     return world.cell_of(x) == cell_of(world, lm)
 
 
-def _front_sign(world: World, lm: Landmark) -> int:
-    """Which way is 'in front of' along the view's second axis? In a top view
-    the viewer stands south, so front is -y. In a side view (x, level), front
-    is the side of the landmark facing the robot, along x."""
-    return -1
-
-
 def _left(world: World, x: str, lm: Landmark) -> bool:
+    """Left of: further west, within the quarter-turn that opens that way."""
     dx, dy = _dxdy(world, x, lm)
-    return dx < 0 and (world.view is View.SIDE or abs(dy) <= abs(dx) or _row_free(world))
+    return dx < 0 and (world.view is View.SIDE or abs(dy) <= abs(dx))
 
 
 def _right(world: World, x: str, lm: Landmark) -> bool:
     dx, dy = _dxdy(world, x, lm)
-    return dx > 0 and (world.view is View.SIDE or abs(dy) <= abs(dx) or _row_free(world))
-
-
-def _row_free(world: World) -> bool:
-    # Projective left/right: anything further west counts, whatever the row.
-    return True
+    return dx > 0 and (world.view is View.SIDE or abs(dy) <= abs(dx))
 
 
 def _front(world: World, x: str, lm: Landmark) -> bool:
@@ -333,14 +335,14 @@ def _front(world: World, x: str, lm: Landmark) -> bool:
     if world.view is View.SIDE:
         return _toward_robot(world, x, lm, -1)
     dx, dy = _dxdy(world, x, lm)
-    return dy > 0
+    return dy > 0 and abs(dx) <= abs(dy)
 
 
 def _back(world: World, x: str, lm: Landmark) -> bool:
     if world.view is View.SIDE:
         return _toward_robot(world, x, lm, 1)
     dx, dy = _dxdy(world, x, lm)
-    return dy < 0
+    return dy < 0 and abs(dx) <= abs(dy)
 
 
 def _toward_robot(world: World, x: str, lm: Landmark, sign: int) -> bool:
@@ -477,7 +479,8 @@ def places(world: World, concept: str, lm: Landmark, mover: str | None, n: int |
             t = world.thing(top)
             exact = world.display(c, world.level_of(top) + t.height)
             return [Target(c, ref, exact, onto=top)]
-        return [on_top(c)]
+        column_top = world.top(c)
+        return [Target(c, ref, surface(world, c), indirect=column_top is not None and column_top != top)]
     if concept == "in" and isinstance(lm, str):
         return [Target(world.cell_of(lm), ref, top_display(world, lm), into=lm)]
     if isinstance(lm, Place):

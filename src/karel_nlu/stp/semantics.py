@@ -105,7 +105,14 @@ class Actions:
     def seq_cons(cmd, conj, more):
         if not _is_separator(conj):
             return None
-        return Sequence((cmd, *more.predicates))
+        seq = Sequence((cmd, *more.predicates))
+        nxt = more.predicates[0].object
+        if (cmd.goal is None and cmd.object is not None and nxt is not None and nxt.pronoun in ("it", "that")
+                and cmd.base and cmd.base[0] in ("move", "put", "position")):
+            # "Move the red block and place it on the blue one": a move with
+            # no goal is natural when the next command says where "it" goes.
+            return [(seq, -0.5)]
+        return seq
 
     @staticmethod
     def seq_cons_bare(cmd, more):
@@ -498,7 +505,9 @@ class Actions:
         if r.concept == "between":
             return None
         inner = Predicate(r.concept, goal=np, word=r.word)
-        return Predicate("to", goal=inner, word="to") if r.path_to else inner
+        out = Predicate("to", goal=inner, word="to") if r.path_to else inner
+        # "nearest to X" names a thing far more often than a destination
+        return [(out, 0.5)] if r.concept in ("nearest", "farthest") else out
 
     @staticmethod
     def pp_two(p: Lex, a: Entity, conj: Lex, b: Entity):
