@@ -41,14 +41,15 @@ from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property, lru_cache
 from pathlib import Path
-from typing import Any, Union
+from typing import Any
 
 from karel_nlu.errors import FileError, KarelError
 from karel_nlu.stp.convert import MAX_READINGS, Conversion, NotUnderstood, Reading, resolve_one
 from karel_nlu.stp.grammar import RULES, Rule
 from karel_nlu.stp.lexicon import NUMBER, Lexicon, lexicon
 from karel_nlu.stp.parser import PER_EDGE, Alt
-from karel_nlu.stp.semantics import Actions, Sequence as Commands, leaf
+from karel_nlu.stp.semantics import Actions, leaf
+from karel_nlu.stp.semantics import Sequence as Commands
 from karel_nlu.stp.tokens import InputError, UnknownWord, Word, check_input, lattice, speller, words
 
 PROCESSORS = ("tokenize", "pos", "lemma", "depparse")
@@ -101,7 +102,7 @@ class UDSentence:
     tokens: tuple[UDToken, ...]
     text: str = ""
     sent_id: str | None = None
-    line: int = 0  # where the sentence starts in its CoNLL-U text
+    line: int = field(default=0, compare=False)  # its first line in its CoNLL-U text
 
     @property
     def root(self) -> UDToken:
@@ -140,12 +141,15 @@ def read_conllu(text: str, source: str = "<conllu>") -> list[UDSentence]:
     sentences: list[UDSentence] = []
     block: list[tuple[int, UDToken]] = []
     meta: dict[str, str] = {}
+    start = 0
     for n, line in enumerate(text.splitlines() + [""], 1):
         if not line.strip():
             if block:
-                sentences.append(_sentence(block, meta, source))
-            block, meta = [], {}
-        elif line.startswith("#"):
+                sentences.append(_sentence(block, meta, source, start))
+            block, meta, start = [], {}, 0
+            continue
+        start = start or n
+        if line.startswith("#"):
             key, eq, value = line[1:].partition("=")
             if eq and key.strip() in ("text", "sent_id"):
                 meta[key.strip()] = value.strip()
@@ -194,7 +198,8 @@ def _token(fields: list[str], source: str, n: int) -> UDToken:
     return UDToken(int(tid), form, lemma, upos, xpos, tuple(pairs), int(head), deprel)
 
 
-def _sentence(block: list[tuple[int, UDToken]], meta: dict[str, str], source: str) -> UDSentence:
+def _sentence(block: list[tuple[int, UDToken]], meta: dict[str, str], source: str,
+              start: int) -> UDSentence:
     """Check that the block is one tree: ids 1..n in order, heads among them,
     one root, no cycles."""
     tokens = tuple(t for _, t in block)
@@ -220,7 +225,7 @@ def _sentence(block: list[tuple[int, UDToken]], meta: dict[str, str], source: st
             seen.add(up.id)
             up = tokens[up.head - 1]
     text = meta.get("text") or " ".join(t.form for t in tokens)
-    return UDSentence(tokens, text, meta.get("sent_id"), block[0][0])
+    return UDSentence(tokens, text, meta.get("sent_id"), start)
 
 
 def merge_sentences(sentences: Sequence[UDSentence]) -> UDSentence:
@@ -268,7 +273,7 @@ class _Slot:
     alts: tuple[Alt, ...]
 
 
-Piece = Union[UDToken, _Slot]
+Piece = UDToken | _Slot
 
 
 def _position(p: Piece) -> int:
@@ -284,14 +289,6 @@ def _token_words(tok: UDToken) -> list[Word]:
         return words(tok.form)
     except InputError:
         return [Word(tok.form.lower())]
-
-
-@lru_cache(maxsize=4)
-def _rules(rules: tuple[Rule, ...]) -> dict[str, list[Rule]]:
-    by_lhs: dict[str, list[Rule]] = {}
-    for r in rules:
-        by_lhs.setdefault(r.lhs, []).append(r)
-    return by_lhs
 
 
 def _apply(action: Callable, combo: tuple[Alt, ...], label: str, cost: int = 0) -> list[Alt]:
@@ -320,10 +317,11 @@ class _Derivation:
     outside NP, and NP is never expanded here: it is only ever a slot, a
     noun phrase the tree has already built."""
 
-    def __init__(self, leaves: dict[int, list[tuple[int, str, Alt]]], actions: dict[str, Callable]):
+    def __init__(self, leaves: dict[int, list[tuple[int, str, Alt]]], rules: dict[str, list[Rule]],
+                 actions: dict[str, Callable]):
         self.leaves = leaves
+        self.rules = rules
         self.actions = actions
-        self.rules = _rules(tuple(RULES))
         self.memo: dict[tuple[str, int], list[tuple[int, Alt]]] = {}
 
     def derive(self, sym: str, i: int) -> list[tuple[int, Alt]]:
@@ -358,6 +356,9 @@ class _TreeReader:
         self.s = sentence
         self.lex = lex
         self.actions = Actions(lex).table()
+        self.rules: dict[str, list[Rule]] = {}
+        for r in RULES:
+            self.rules.setdefault(r.lhs, []).append(r)
         self.memo: dict[tuple[int, frozenset[int]], tuple[Alt, ...]] = {}
 
     # ----- the sentence -----------------------------------------------------------
@@ -365,7 +366,8 @@ class _TreeReader:
         root = self.s.root
         verbs = self._commands(root) if self._is_verb(root) else []
         if verbs:
-            layout = [p for v in verbs for p in self._clause(v, {c.id for c in verbs})]
+            commands = {v.id for v in verbs}
+            layout = sorted((p for v in verbs for p in self._clause(v, commands)), key=_position)
         else:  # no verb: a bare noun phrase, for the grammar's fragment rule if it has one
             layout = self._np_pieces(root, frozenset())
         alts = self._parse(layout, ("ROOT",))
@@ -374,6 +376,8 @@ class _TreeReader:
         return alts
 
     def _is_verb(self, tok: UDToken) -> bool:
+        """A verb by its tag or by the lexicon. Not by Mood=Imp: a command
+        after "could you" is an infinitive, and taggers miss imperatives."""
         senses = [s for w in _token_words(tok) for s in self.lex.lookup(w.text)]
         return tok.upos == "VERB" or any(s.cat == "V" for s in senses)
 
@@ -469,13 +473,18 @@ class _TreeReader:
         conjuncts = self._conjuncts(head)
         first = self._np(head, handled | {c.id for c in conjuncts})
         for rel in extra:
-            first = self._combine("np_rel", first, rel)
-        pieces: list[Piece] = [_Slot(self.s.subtree(head)[0].id, first)]
+            first = self._attach(first, rel)
+        pieces: list[Piece] = [_Slot(self._start(head, handled), first)]
         for c in conjuncts:
-            joints = [k for k in self.s.children(c) if k.deprel in ("cc", "punct")]
-            pieces += self._words(joints)
-            pieces.append(_Slot(c.id, self._np(c, frozenset(k.id for k in joints))))
+            joints = frozenset(k.id for k in self.s.children(c) if k.deprel in ("cc", "punct"))
+            pieces += self._words(t for t in self.s.children(c) if t.id in joints)
+            pieces.append(_Slot(self._start(c, joints), self._np(c, joints)))
         return pieces
+
+    def _start(self, head: UDToken, handled: frozenset[int]) -> int:
+        """Where a noun phrase starts, without the words the phrase above took."""
+        left_out = {t.id for k in self.s.children(head) if k.id in handled for t in self.s.subtree(k)}
+        return min(t.id for t in self.s.subtree(head) if t.id not in left_out)
 
     def _conjuncts(self, head: UDToken) -> list[UDToken]:
         if self._is_number(head):
@@ -514,9 +523,9 @@ class _TreeReader:
             pieces = self._words(core) + self._words(self._of_words(of)) + self._np_pieces(
                 of, frozenset(k.id for k in self._of_words(of)))
             alts, mods = self._parse(pieces, ("NP0",)), rest
-        if not alts:
+        result = self._attach(tuple(alts))
+        if not result:
             raise _NoSense(core)
-        result = tuple(alts)
         for m in mods:
             result = self._modify(result, m)
         return result
@@ -531,18 +540,26 @@ class _TreeReader:
         the box", "nearest to you") or an "of" phrase ("the corner of the board")."""
         chosen = self._choose(mod, ("PPM", "RC"))
         if chosen is not None:
-            out = self._combine("np_rel", np, chosen[1])
+            out = self._attach(np, chosen[1])
         elif of := self._of_words(mod):
             other = self._np(mod, frozenset(k.id for k in of))
-            out = self._combine("np_of", np, tuple(self._parse(self._words(of), ("OF",))), other)
+            out = self._attach(np, tuple(self._parse(self._words(of), ("OF",))), other)
         else:
             raise _NoSense(self.s.subtree(mod))
         if not out:
             raise _NoSense(self.s.subtree(mod))
         return out
 
-    def _combine(self, action: str, *choices: tuple[Alt, ...]) -> tuple[Alt, ...]:
-        out = [a for combo in itertools.product(*choices) for a in _apply(self.actions[action], combo, "NP")]
+    def _attach(self, *parts: tuple[Alt, ...]) -> tuple[Alt, ...]:
+        """A noun phrase from its parts by the grammar's own NP rule for
+        them: NP -> NP0 for its words, NP -> NP PPM, NP -> NP RC and
+        NP -> NP OF NP for what the tree attaches to it."""
+        out = []
+        for combo in itertools.product(*parts):
+            rhs = tuple(a.label for a in combo)
+            for rule in self.rules["NP"]:
+                if rule.rhs == rhs:
+                    out.extend(_apply(self.actions[rule.action], combo, "NP", rule.cost))
         return tuple(_cheapest(out))
 
     # ----- laying out and deriving --------------------------------------------------------
@@ -556,7 +573,7 @@ class _TreeReader:
         leaves, n = self._leaves(pieces)
         if n == 0:
             return []
-        d = _Derivation(leaves, self.actions)
+        d = _Derivation(leaves, self.rules, self.actions)
         return _cheapest((a for s in starts for end, a in d.derive(s, 0) if end == n), MAX_READINGS)
 
     def _leaves(self, pieces: Sequence[Piece]) -> tuple[dict[int, list[tuple[int, str, Alt]]], int]:
@@ -595,11 +612,12 @@ def from_ud(sentence: UDSentence, lex: Lexicon | None = None) -> Conversion:
         alts = _TreeReader(sentence, lex).readings()
     except _NoSense as exc:
         return Conversion(sentence.text, shown, ignored=lat.ignored, error=_not_understood(sentence, exc))
-    readings = []
+    readings: dict[tuple, Reading] = {}
     for a in alts:
         commands: Commands = a.value
-        readings.append(Reading(resolve_one(commands.predicates), a.cost, a.corrections, (), a))
-    return Conversion(sentence.text, shown, tuple(readings), lat.ignored)
+        predicates = resolve_one(commands.predicates)
+        readings.setdefault(predicates, Reading(predicates, a.cost, a.corrections, (), a))
+    return Conversion(sentence.text, shown, tuple(readings.values()), lat.ignored)
 
 
 def _not_understood(sentence: UDSentence, exc: _NoSense) -> NotUnderstood:
@@ -623,10 +641,10 @@ def from_conllu(text: str, lex: Lexicon | None = None, source: str = "<conllu>")
 @dataclass(frozen=True)
 class _Models:
     directory: Path
-    missing: tuple[str, ...] = field(default=())
+    missing: tuple[str, ...] = ()
 
 
-def _models(stanza: Any) -> _Models:
+def _models() -> _Models:
     """Where Stanza keeps its models ($STANZA_RESOURCES_DIR or its default)
     and which English processors are not there."""
     default = Path.home() / "stanza_resources"
@@ -651,12 +669,11 @@ def available() -> tuple[bool, str]:
         stanza = importlib.import_module("stanza")
     except ImportError:
         return False, f"The Stanza parser is not available: the stanza package is not installed.\n{INSTALL}"
-    models = _models(stanza)
+    models = _models()
     if models.missing:
         return False, (f"The Stanza parser is not available: its English models are not in "
                        f"{models.directory} (missing: {', '.join(models.missing)}).\n{INSTALL}")
-    version = getattr(stanza, "__version__", "")
-    return True, f"Stanza {version} with its English models in {models.directory}".replace("  ", " ")
+    return True, f"Stanza {getattr(stanza, '__version__', '')} with its English models in {models.directory}"
 
 
 @lru_cache(maxsize=1)
@@ -692,7 +709,7 @@ def convert_with_stanza(text: str, lex: Lexicon | None = None) -> Conversion:
     except InputError as exc:
         return Conversion(text, (), error=exc)
     try:
-        nlp = _pipeline(str(_models(importlib.import_module("stanza")).directory))
+        nlp = _pipeline(str(_models().directory))
     except Exception as exc:  # a broken install must not stop karel: the caller falls back
         raise StanzaUnavailable(f"The Stanza parser is not available: its English pipeline did not "
                                 f"load ({exc}).\n{INSTALL}") from exc
