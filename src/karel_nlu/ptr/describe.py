@@ -4,6 +4,8 @@ out ("the red box"), with its place when that is what tells it apart
 
 from __future__ import annotations
 
+from collections import Counter
+
 from karel_nlu.ptr.spatial import ROBOT, Group, Place
 from karel_nlu.world.model import World
 
@@ -48,11 +50,18 @@ def describe(world: World, ref, among: list | None = None) -> str:
         return f"the stack of {' and '.join(colors)} {noun} at ({x}, {y})".replace("  ", " ")
     if ref not in world.things:
         return str(ref)
-    pool = [t for t in (among if among is not None else world.things) if isinstance(t, str) and t in world.things]
+    if among is None:
+        counts = world.memo.get("describe")
+        if counts is None:
+            counts = world.memo["describe"] = Counter(
+                (level, _words(world, t, level)) for t in world.things for level in (0, 1, 2))
+    else:
+        pool = [t for t in among if isinstance(t, str) and t in world.things]
+        counts = Counter((level, _words(world, t, level)) for t in pool for level in (0, 1, 2))
     # Colour is always worth saying ("the blue tower"); size only when needed.
     for level in (1, 2) if world.things[ref].color else (0, 2):
         words = _words(world, ref, level)
-        if sum(1 for t in pool if _words(world, t, level) == words) <= 1:
+        if counts[(level, words)] <= 1:
             return f"the {words}"
     return f"the {_words(world, ref, 2)} {where(world, ref)}"
 

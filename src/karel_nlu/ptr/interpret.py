@@ -146,13 +146,18 @@ def _acts_on_it(p: Predicate) -> bool:
 def _best_choice(reading: Reading, exc: Ambiguous, world: World, memory: Memory, lex: Lexicon,
                  choices: dict) -> _Attempt | None:
     best = None
-    # Things free to take come first; the choice is among at most 24.
-    def free(o) -> int:
-        return 0 if isinstance(o, str) and world.above(o) is None and not world.is_held(o) else 1
-    for option in sorted(exc.options, key=free)[:24]:
-        att = _try(reading, world, memory, lex, False, {**choices, exc.entity: option})
-        if att.error is None and (best is None or _simplicity(att) < _simplicity(best)):
-            best = att
+
+    def free(o) -> bool:
+        return isinstance(o, str) and world.above(o) is None and not world.is_held(o)
+
+    # Things free to take (nothing on top) make simpler plans than covered
+    # ones: only when none of them works are the covered ones tried.
+    options = list(exc.options)
+    for group in ([o for o in options if free(o)], [o for o in options if not free(o)]):
+        for option in group[:24]:
+            att = _try(reading, world, memory, lex, False, {**choices, exc.entity: option})
+            if att.error is None and (best is None or _simplicity(att) < _simplicity(best)):
+                best = att
     return best
 
 
@@ -209,7 +214,11 @@ def execute(text: str | Conversion, world: World, memory: Memory | None = None, 
     trace = [TraceEvent("stp", f"Sentence sent to STP: {conv.text.strip()}")]
     if conv.error:
         return Outcome("error", conv.error.message, world, memory, conv, trace=trace, error=conv.error)
-    attempts = [_try(r, world, memory, lex, ask, choices or {}) for r in conv.readings]
+    attempts = []
+    for r in conv.readings:  # cheapest first: a dearer reading never beats a cheaper success
+        if any(a.error is None and a.reading.cost < r.cost for a in attempts):
+            break
+        attempts.append(_try(r, world, memory, lex, ask, choices or {}))
     good = [a for a in attempts if a.error is None]
     if good:
         best = min(good, key=_rank)

@@ -57,13 +57,24 @@ class Conversion:
         return best.corrections if best else ()
 
 
+_ACTIONS: dict[int, dict] = {}
+
+
+def _actions(lex: Lexicon) -> dict:
+    """The semantic actions bound to a lexicon, built once per lexicon."""
+    key = id(lex)
+    if key not in _ACTIONS:
+        _ACTIONS[key] = Actions(lex).table()
+    return _ACTIONS[key]
+
+
 def _parse(lat: Lattice, lex: Lexicon) -> list[Alt]:
     if not lat.words:
         return []
     chart, lexical, roots = build_chart(lat)
     if not roots:
         return []
-    forest = Forest(chart, lexical, Actions(lex).table(), leaf)
+    forest = Forest(chart, lexical, _actions(lex), leaf)
     alts: list[Alt] = []
     for r in roots:
         alts.extend(forest.values(r))

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any, Callable
 
 from karel_nlu.stp.grammar import START, compiled
@@ -43,11 +44,88 @@ class Alt:
         return Tree(self.label, [k.tree() for k in self.kids])
 
 
+@lru_cache(maxsize=1)
+def _rules():
+    """NLTK's bottom-up predict-combine and fundamental rules with a
+    one-category lookahead: an edge whose next symbol cannot begin with any
+    category the lattice has at that position is never built. Same chart
+    of complete edges, a fraction of the dead ends."""
+    from nltk.parse.chart import BottomUpPredictCombineRule, SingleEdgeFundamentalRule, TreeEdge
+
+    grammar, _ = compiled()
+    first = first_sets()
+
+    class Predict(BottomUpPredictCombineRule):
+        starts: list = []
+
+        def apply(self, chart, grammar, edge):
+            if edge.is_incomplete():
+                return
+            end = edge.end()
+            here = self.starts[end] if end < len(self.starts) else frozenset()
+            for prod in grammar.productions(rhs=edge.lhs()):
+                rhs = prod.rhs()
+                if len(rhs) > 1 and not (first[rhs[1]] & here):
+                    continue
+                new_edge = TreeEdge(edge.span(), prod.lhs(), rhs, 1)
+                if chart.insert(new_edge, (edge,)):
+                    yield new_edge
+
+    class Fundamental(SingleEdgeFundamentalRule):
+        starts: list = []
+
+        def _ok(self, edge) -> bool:
+            if edge.is_complete():
+                return True
+            end = edge.end()
+            return end < len(self.starts) and bool(first[edge.nextsym()] & self.starts[end])
+
+        def _apply_complete(self, chart, grammar, right_edge):
+            for left_edge in chart.select(end=right_edge.start(), is_complete=False, nextsym=right_edge.lhs()):
+                new_edge = left_edge.move_dot_forward(right_edge.end())
+                if self._ok(new_edge) and chart.insert_with_backpointer(new_edge, left_edge, right_edge):
+                    yield new_edge
+
+        def _apply_incomplete(self, chart, grammar, left_edge):
+            for right_edge in chart.select(start=left_edge.end(), is_complete=True, lhs=left_edge.nextsym()):
+                new_edge = left_edge.move_dot_forward(right_edge.end())
+                if self._ok(new_edge) and chart.insert_with_backpointer(new_edge, left_edge, right_edge):
+                    yield new_edge
+
+    return Predict(), Fundamental()
+
+
+@lru_cache(maxsize=1)
+def first_sets() -> dict:
+    """For each grammar symbol, the lexical categories it can begin with."""
+    from nltk.grammar import Nonterminal
+
+    grammar, _ = compiled()
+    first: dict = {}
+    lhs_syms = {p.lhs() for p in grammar.productions()}
+    for p in grammar.productions():
+        for sym in p.rhs():
+            if sym not in lhs_syms:
+                first[sym] = {sym.symbol()}
+    for sym in lhs_syms:
+        first.setdefault(sym, set())
+    changed = True
+    while changed:
+        changed = False
+        for p in grammar.productions():
+            head = p.rhs()[0]
+            add = first[head] - first[p.lhs()]
+            if add:
+                first[p.lhs()] |= add
+                changed = True
+    _ = Nonterminal
+    return {k: frozenset(v) for k, v in first.items()}
+
+
 def build_chart(lat: Lattice):
     """Run NLTK's bottom-up chart parser over the lattice."""
     from nltk.grammar import Nonterminal
-    from nltk.parse.chart import (BottomUpPredictCombineRule, Chart, SingleEdgeFundamentalRule,
-                                  TreeEdge)
+    from nltk.parse.chart import Chart, TreeEdge
 
     grammar, _ = compiled()
     n = len(lat.words)
@@ -55,12 +133,17 @@ def build_chart(lat: Lattice):
     lexical: dict[tuple[int, int, str], list[Edge]] = {}
     for e in lat.edges:
         lexical.setdefault((e.start, e.end, e.sense.cat), []).append(e)
+    starts: list[set] = [set() for _ in range(n)]
+    for (i, j, cat) in lexical:
+        starts[i].add(cat)
     agenda = []
     for (i, j, cat) in lexical:
         edge = TreeEdge((i, j), Nonterminal(cat), tuple(w.text for w in lat.words[i:j]), dot=j - i)
         if chart.insert(edge, ()):
             agenda.append(edge)
-    rules = [BottomUpPredictCombineRule(), SingleEdgeFundamentalRule()]
+    rules = _rules()
+    for r in rules:
+        r.starts = starts
     agenda.reverse()
     while agenda:
         edge = agenda.pop()

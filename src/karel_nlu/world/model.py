@@ -213,6 +213,11 @@ class World:
             return (x, 1), y - 1
         return (x, y), 0
 
+    @cached_property
+    def memo(self) -> dict:
+        """A scratch cache for values derived from this (immutable) world."""
+        return {}
+
     # ----- where things are ----------------------------------------------
     @cached_property
     def _index(self) -> dict[str, tuple[Cell, int, int]]:
