@@ -23,9 +23,12 @@ nouns:
   stack: {words: [stack, tower, pile, heap, column, building, structure, combination, bunch, group, set,
                   parallelepiped, parallelipiped, cuboid], kind: group}
   thing: {words: [thing, object, item, piece, shape, figure, element, toy, entity], kind: thing}
+  # "anything", "everything": a thing, with the determiner built in.
+  anything: {words: [anything, something, "any thing", "some thing"], kind: thing}
+  everything: {words: [everything, "every thing", "all things"], kind: thing}
   robot: {words: [robot, karel, yourself, you, arm, claw, gripper, hand, "robot arm", "robotic arm"],
           kind: robot}
-  speaker: {words: [me, myself, us], kind: speaker}
+  speaker: {words: [me, myself, us, i], kind: speaker}
   here: {words: [here, "this place", "this spot", "where you are"], kind: here}
 
 # Units of distance, for measures like "two squares to the left".

@@ -92,9 +92,27 @@ copula: [is, are, was, were, be, been, being, am]
 participles: [placed, sitting, standing, located, lying, resting, positioned, kept, sat, situated, found,
               laying, sits, stands, lies, rests, stacked, piled, perched, built, staying, remaining, waiting]
 # Verbs people use to speak of what the robot holds.
-holding: [holding, "are holding", "you are holding", "you hold", "in your hand",
+holding: [holding, "are holding", "you are holding", "you hold", "in your hand", "are you holding",
+          "do you hold", "is in your hand", "is in your gripper", "are you carrying",
           "in the gripper", "in your gripper", "in the claw", "you have", "you have got", carrying, "you carry",
           "you are carrying", held, "being held", "currently holding"]
+
+# Questions. Each list is a grammar category: WHERE, WHAT, WHICH, HOWMANY,
+# WHY (question words), AUX (auxiliaries), HAVE (possession), THERE
+# (existential), NOT, COLORN (the noun "colour"), SUPPORT and OWNER.
+questions:
+  where: [where, "where exactly"]
+  what: [what, "what things", "what objects"]
+  which: [which, "which one of the", "which of the"]
+  how many: ["how many", "what number of", "how much"]
+  why: [why, "for what reason", "how come"]
+auxiliaries: [do, does, did, done, doing, can, could, will, would, may, might, should, "is it possible that"]
+have: [have, has, had, own, owns, possess, possesses, "have got", "has got", carry, carries]
+there: [there]
+negation: [not, no, "not in", never]
+colour nouns: [colour, color, "colour of", "color of", shade]
+support: [support, "hold up", bear, carry, "stand on", "sit on", "rest on", "be on", "go on"]
+owner: {speaker: [mine, "my own", "for me"], robot: [yours, "your own"]}
 
 # Ways of asking politely, and words that add nothing to an instruction.
 polite: ["can you", "could you", "would you", "will you", "can you please", "could you please",

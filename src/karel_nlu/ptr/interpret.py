@@ -62,6 +62,7 @@ class Outcome:
     error: KarelError | None = None
     question: Ambiguous | None = None
     guesses: list[str] = field(default_factory=list)
+    answer: Any = None  # answers.Answer, for a question
 
     @property
     def actions(self):
@@ -214,6 +215,8 @@ def execute(text: str | Conversion, world: World, memory: Memory | None = None, 
     trace = [TraceEvent("stp", f"Sentence sent to STP: {conv.text.strip()}")]
     if conv.error:
         return Outcome("error", conv.error.message, world, memory, conv, trace=trace, error=conv.error)
+    if conv.readings and any(p.question for p in conv.readings[0].predicates):
+        return _ask(conv, world, memory, lex, trace, choices or {}, ask)
     attempts = []
     for r in conv.readings:  # cheapest first: a dearer reading never beats a cheaper success
         if any(a.error is None and a.reading.cost < r.cost for a in attempts):
@@ -235,6 +238,38 @@ def execute(text: str | Conversion, world: World, memory: Memory | None = None, 
     trace.extend(_reading_trace(first.reading, lex))
     return Outcome("error", first.error.message, world, memory, conv, first.reading, trace=trace,
                    error=first.error)
+
+
+def _ask(conv: Conversion, world: World, memory: Memory, lex: Lexicon, trace: list, choices: dict,
+         ask: bool) -> Outcome:
+    """A question or a statement: answered from the world, which stays as it is."""
+    from karel_nlu.ptr import answers
+
+    first: KarelError | None = None
+    for r in conv.readings:
+        if len(r.predicates) != 1 or not r.predicates[0].question:
+            continue
+        p = r.predicates[0]
+        ctx = Context(world, memory, choices=choices)
+        try:
+            if p.question == "claim":
+                ok, why = answers.check(p, ctx)
+                a = answers.Answer("yes" if ok else "no", ok, ("Yes, that's right. " if ok else "No. ") + why)
+            else:
+                a = answers.answer(p, ctx)
+        except Ambiguous as exc:
+            if ask:
+                return Outcome("clarify", exc.message, world, memory, conv, r, trace=trace, error=exc, question=exc)
+            first = first or exc
+            continue
+        except KarelError as exc:
+            first = first or exc
+            continue
+        trace.extend(_reading_trace(r, lex))
+        mem = memory.mention(a.things[:1] if len(a.things) == 1 else a.things)
+        return Outcome("answer", a.message, world, mem, conv, r, trace=trace, answer=a)
+    err = first or KarelError("I don't know how to answer that.")
+    return Outcome("error", err.message, world, memory, conv, conv.best, trace=trace, error=err)
 
 
 def _clarify(conv: Conversion, att: _Attempt, world: World, memory: Memory, trace: list) -> Outcome:

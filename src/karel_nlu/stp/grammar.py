@@ -20,6 +20,52 @@ ROOT -> CMDS                    : first
 ROOT -> CONJ CMDS               : second
 ROOT -> NP                      : fragment
 ROOT -> NP CONJ                 : fragment
+ROOT -> QUERY                   : query
+ROOT -> POLITE QUERY            : second_query
+ROOT -> CLAIM                   : query
+
+# --- questions, answered from the world
+QUERY -> WHERE COP NP           : q_where
+QUERY -> WHAT COP PPM           : q_what_rel
+QUERY -> WHAT COP NP            : q_what_is
+QUERY -> WHAT HOLD              : q_what_held
+QUERY -> WHAT COP HOLD          : q_what_held
+QUERY -> WHAT COLORN COP NP     : q_color
+QUERY -> WHAT COP DET COLORN NP : q_color_of
+QUERY -> HOWMANY NOM COP THERE  : q_count
+QUERY -> HOWMANY NOM            : q_count_bare
+QUERY -> HOWMANY NOM COP PPM    : q_count_rel
+QUERY -> HOWMANY NOM COP THERE PPM : q_count_there_rel
+QUERY -> HOWMANY NOM COP NOT PPM : q_count_not_rel
+QUERY -> HOWMANY NOM AUX NP HAVE : q_count_have
+QUERY -> HOWMANY NOM HOLD       : q_count_held
+QUERY -> COP NP PPM             : q_yn_rel
+QUERY -> COP NP NOT PPM         : q_yn_not_rel
+QUERY -> COP THERE NP           : q_exists
+QUERY -> COP NP HOLD NP         : q_yn_hold
+QUERY -> AUX NP HAVE NP         : q_yn_have
+QUERY -> AUX NP SUPPORT NP      : q_can
+QUERY -> WHICH NOM COP PPM      : q_which
+QUERY -> WHICH NOM COP NOT PPM  : q_which_not
+QUERY -> WHAT AUX NP AUX        : q_what_did
+QUERY -> WHAT HAVE NP AUX       : q_what_did
+QUERY -> HAVE NP V OBJ          : q_did
+QUERY -> HAVE NP V PRT OBJ      : q_did_prt
+QUERY -> AUX NP V OBJ           : q_did
+QUERY -> AUX NP V PRT OBJ       : q_did_prt
+QUERY -> WHY AUX NP V OBJ       : q_why
+QUERY -> WHY AUX NP V PRT OBJ   : q_why_prt
+QUERY -> AUX NP HAVE NP PPM     : q_own_rel
+
+# --- statements: what `expect:` lines check, and things people tell Karel
+CLAIM -> NP COP PPM             : c_rel
+CLAIM -> NP COP NOT PPM         : c_not_rel
+CLAIM -> NP HAVE NP             : c_have
+CLAIM -> NP COP HOLD NP         : c_hold
+CLAIM -> NP HOLD NP             : c_hold2
+CLAIM -> THERE COP NP           : c_exists
+CLAIM -> NP COP OWNER           : c_own
+CLAIM -> NP COP NOT HOLD NP     : c_not_hold
 CMDS -> CMD                     : seq_one
 CMDS -> CMD CONJ                : seq_one
 CMDS -> CMD CONJ CMDS           : seq_cons

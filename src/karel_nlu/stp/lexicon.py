@@ -16,6 +16,8 @@ Grammar categories:
   REL relative    COP copula           PART participle HOLD "you are holding"
   POLITE          CONJ                 LP RP parentheses
   OF "of"         CLEAR nothing on top
+  WHERE WHAT WHICH HOWMANY WHY question words; AUX do/can; HAVE have/own;
+  THERE; NOT; COLORN "colour"; SUPPORT "support"; OWNER mine/yours
 """
 
 from __future__ import annotations
@@ -326,6 +328,18 @@ def _add_function_words(lex: Lexicon, kb: KnowledgeBase) -> None:
                          ("participles", "PART"), ("holding", "HOLD"), ("polite", "POLITE"),
                          ("conjunctions", "CONJ")):
         _simple_list(lex, kb, section, cat)
+    data, c = _section(kb, "questions")
+    qs = c.mapping(data, 1, "'questions'")
+    cats = {"where": "WHERE", "what": "WHAT", "which": "WHICH", "how many": "HOWMANY", "why": "WHY"}
+    for key, words in qs.items():
+        if key not in cats:
+            raise c.fail(qs.key_line(key), f"unknown question word kind '{key}' (known: {', '.join(cats)})")
+        for w in _words(c, words, qs.key_line(key), f"'questions: {key}'"):
+            lex.add(w, Sense(cats[key], key))
+    for section, cat in (("auxiliaries", "AUX"), ("have", "HAVE"), ("there", "THERE"), ("negation", "NOT"),
+                         ("colour nouns", "COLORN"), ("support", "SUPPORT")):
+        _simple_list(lex, kb, section, cat)
+    _keyed_lists(lex, kb, "owner", "OWNER")
     data, c = _section(kb, "fillers")
     lex.fillers = set(_words(c, data, getattr(data, "line", 1), "'fillers'"))
     for p in ("one", "ones"):

@@ -174,7 +174,11 @@ class Predicate:
     base: tuple[str, ...] = ()  # the atomic verbs this verb reduces to
     inferred: frozenset[str] = frozenset()  # which arguments were filled in by inference
     word: str = field(default="", compare=False)  # the verb as typed
-    question: str | None = None  # for questions: where / what / how many / yes-no / which
+    # Questions and statements are predicates too: `question` says which
+    # kind (where, what, which, count, yes-no, exists, color, can, did, why,
+    # what-did, claim) and `negated` holds "not".
+    question: str | None = None
+    negated: bool = False
 
     @property
     def is_atomic(self) -> bool:
@@ -198,7 +202,9 @@ class Predicate:
         parts = [arg(self.subject, "subject", True), arg(self.object, "object", False), goal]
         if self.measure:
             parts.append(self.measure.text())
-        return f"{self.verb}({', '.join(parts)})"
+        head = ("not " if self.negated else "") + self.verb
+        mark = "?" if self.question and self.question != "claim" else ""
+        return f"{head}({', '.join(parts)}){mark}"
 
     def __str__(self) -> str:
         return self.text()

@@ -64,12 +64,16 @@ class Actions:
     def __init__(self, lex: Lexicon):
         global _THING_KINDS
         self.lex = lex
+        # Kinds of things, as the lexicon names them (the same for every lexicon
+        # built from one knowledge base, which is the only way lexicons are made).
         _THING_KINDS = frozenset(s.value.kind for senses in lex.senses.values() for s in senses
                                  if s.cat == "N" and s.value.kind not in _NOUN_KINDS)
 
     def table(self) -> dict[str, Any]:
-        return {name: getattr(self, name) for name in dir(self)
-                if not name.startswith("_") and name not in ("table", "lex")}
+        out = {name: getattr(QueryActions, name) for name in dir(QueryActions) if not name.startswith("_")}
+        out.update({name: getattr(self, name) for name in dir(self)
+                    if not name.startswith("_") and name not in ("table", "lex")})
+        return out
 
     # ----- structure -----------------------------------------------------------
     @staticmethod
@@ -287,6 +291,11 @@ class Actions:
 
     @staticmethod
     def np_bare(nom: Entity):
+        # "anything", "everything" carry their determiner in the word
+        if nom.noun == "anything":
+            return nom.with_(noun="thing", det="a")
+        if nom.noun == "everything":
+            return nom.with_(noun="thing", det="all", plural=True)
         return nom
 
     @staticmethod
@@ -614,3 +623,197 @@ def _join_goals(a: Predicate, b: Predicate) -> Predicate | None:
     if a.goal is None and isinstance(b.goal, Entity):
         return b
     return None
+
+
+# ----- questions and statements -------------------------------------------------------
+def _q(kind: str, verb: str, obj: Entity | None = None, goal=None, subject: Entity | None = None,
+       negated: bool = False) -> Sequence:
+    return Sequence((Predicate(verb, subject=subject, object=obj, goal=goal, question=kind, negated=negated),))
+
+
+def _rel_goal(rel) -> Predicate | None:
+    """A modifier as a predicate: "on the table" -> on(, , the table)."""
+    if not isinstance(rel, Relation):
+        return None
+    lm = rel.landmarks[0] if rel.landmarks else None
+    if len(rel.landmarks) == 2:
+        lm = Entity("conj", "and", det="all", relations=(Relation("member", rel.landmarks),), plural=True)
+    return Predicate(rel.concept, goal=lm, measure=rel.measure, word=rel.word)
+
+
+_ROBOT = Entity("robot", "robot")
+
+
+class QueryActions:
+    """Semantic actions of the question and statement rules (grammar.py)."""
+
+    @staticmethod
+    def query(seq, *rest):
+        return seq
+
+    @staticmethod
+    def second_query(polite, seq):
+        return seq
+
+    @staticmethod
+    def q_where(w, cop, np: Entity):
+        return _q("where", "be", np)
+
+    @staticmethod
+    def q_what_rel(w, cop, rel):
+        g = _rel_goal(rel)
+        return None if g is None else _q("what", "be", Entity("thing", ""), g)
+
+    @staticmethod
+    def q_what_is(w, cop, np: Entity):
+        if np.pronoun or np.kind == "thing":
+            return None
+        return _q("what-is", "be", np)
+
+    @staticmethod
+    def q_what_held(w, *rest):
+        return _q("what", "hold", subject=_ROBOT)
+
+    @staticmethod
+    def q_color(w, c, cop, np: Entity):
+        return _q("color", "color", np)
+
+    @staticmethod
+    def q_color_of(w, cop, det, c, np: Entity):
+        return _q("color", "color", np) if c.text.endswith(" of") else None
+
+    @staticmethod
+    def q_count(h, nom: Entity, cop, there):
+        return _q("count", "exist", nom.with_(det="all"))
+
+    @staticmethod
+    def q_count_bare(h, nom: Entity):
+        return _q("count", "exist", nom.with_(det="all"))
+
+    @staticmethod
+    def q_count_rel(h, nom: Entity, cop, rel):
+        g = _rel_goal(rel)
+        return None if g is None else _q("count", "be", nom.with_(det="all"), g)
+
+    @staticmethod
+    def q_count_there_rel(h, nom: Entity, cop, there, rel):
+        return QueryActions.q_count_rel(h, nom, cop, rel)
+
+    @staticmethod
+    def q_count_not_rel(h, nom: Entity, cop, neg, rel):
+        g = _rel_goal(rel)
+        return None if g is None else _q("count", "be", nom.with_(det="all"), g, negated=True)
+
+    @staticmethod
+    def q_count_have(h, nom: Entity, aux, np: Entity, have):
+        return _q("count", "have", nom.with_(det="all"), subject=np)
+
+    @staticmethod
+    def q_count_held(h, nom: Entity, hold):
+        return _q("count", "have", nom.with_(det="all"), subject=_ROBOT)
+
+    @staticmethod
+    def q_yn_rel(cop, np: Entity, rel):
+        g = _rel_goal(rel)
+        return None if g is None else _q("yes-no", "be", np, g)
+
+    @staticmethod
+    def q_yn_not_rel(cop, np: Entity, neg, rel):
+        g = _rel_goal(rel)
+        return None if g is None else _q("yes-no", "be", np, g, negated=True)
+
+    @staticmethod
+    def q_exists(cop, there, np: Entity):
+        return _q("exists", "exist", np)
+
+    @staticmethod
+    def q_yn_hold(cop, np: Entity, hold, obj: Entity):
+        return _q("yes-no", "hold", obj, subject=np) if hold.text in ("holding", "carrying") else None
+
+    @staticmethod
+    def q_yn_have(aux, np: Entity, have, obj: Entity):
+        return _q("yes-no", "have", obj, subject=np)
+
+    @staticmethod
+    def q_can(aux, a: Entity, sup, b: Entity):
+        return _q("can", "support", b, subject=a) if aux.text in ("can", "could", "will", "would") else None
+
+    @staticmethod
+    def q_which(w, nom: Entity, cop, rel):
+        g = _rel_goal(rel)
+        return None if g is None else _q("which", "be", nom, g)
+
+    @staticmethod
+    def q_which_not(w, nom: Entity, cop, neg, rel):
+        g = _rel_goal(rel)
+        return None if g is None else _q("which", "be", nom, g, negated=True)
+
+    @staticmethod
+    def q_what_did(w, aux, np: Entity, v: Lex):
+        if np.kind != "robot" or v.text not in ("do", "done"):
+            return None
+        return _q("what-did", "do", subject=np)
+
+    @staticmethod
+    def q_did(aux, np: Entity, v: Lex, obj: Entity):
+        if np.kind != "robot" or v.value.needs_particle:
+            return None
+        return _q("did", v.value.predicate_verb, obj, subject=np)
+
+    @staticmethod
+    def q_did_prt(aux, np: Entity, v: Lex, prt: Lex, obj: Entity):
+        return QueryActions.q_did(aux, np, v, obj)
+
+    @staticmethod
+    def q_why(w, aux, np: Entity, v: Lex, obj: Entity):
+        if np.kind != "robot":
+            return None
+        return _q("why", v.value.predicate_verb, obj, subject=np)
+
+    @staticmethod
+    def q_why_prt(w, aux, np: Entity, v: Lex, prt: Lex, obj: Entity):
+        return QueryActions.q_why(w, aux, np, v, obj)
+
+    @staticmethod
+    def q_own_rel(aux, np: Entity, have, obj: Entity, rel):
+        g = _rel_goal(rel)
+        if g is None or np.kind != "speaker":
+            return None
+        return _q("own", "own", obj.with_(relations=obj.relations + (rel,)), subject=np)
+
+    # --- statements
+    @staticmethod
+    def c_rel(np: Entity, cop, rel):
+        g = _rel_goal(rel)
+        return None if g is None else _q("claim", "be", np, g)
+
+    @staticmethod
+    def c_not_rel(np: Entity, cop, neg, rel):
+        g = _rel_goal(rel)
+        return None if g is None else _q("claim", "be", np, g, negated=True)
+
+    @staticmethod
+    def c_have(np: Entity, have, obj: Entity):
+        return _q("claim", "have", obj, subject=np)
+
+    @staticmethod
+    def c_hold(np: Entity, cop, hold, obj: Entity):
+        return _q("claim", "hold", obj, subject=np) if hold.text in ("holding", "carrying") else None
+
+    @staticmethod
+    def c_hold2(np: Entity, hold, obj: Entity):
+        return _q("claim", "hold", obj, subject=np) if hold.text in ("holding", "carrying") else None
+
+    @staticmethod
+    def c_not_hold(np: Entity, cop, neg, hold, obj: Entity):
+        if hold.text not in ("holding", "carrying"):
+            return None
+        return _q("claim", "hold", obj, subject=np, negated=True)
+
+    @staticmethod
+    def c_exists(there, cop, np: Entity):
+        return _q("claim", "exist", np)
+
+    @staticmethod
+    def c_own(np: Entity, cop, owner: Lex):
+        return _q("own-claim", "own", np, subject=Entity(owner.value, owner.value))
