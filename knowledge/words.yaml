@@ -6,6 +6,7 @@ determiners:
   definite: [the, this, that, these, those, its, your, my]
   indefinite: [a, an, some]
   any: [any, anything]
+  "no": ["no", "not a", "not any", "not one"]
 quantifiers:
   all: [all, every, each, both, "all of", "each of", "both of", "every one of", "all the"]
 numbers:

@@ -101,8 +101,8 @@ def convert(text: str, lex: Lexicon | None = None) -> Conversion:
     lat = lattice(ws, lex)
     if lat.unknown:
         word = lat.unknown[0]
-        return Conversion(text, shown, ignored=lat.ignored,
-                          error=UnknownWord(word, speller(lex).nearest(word)))
+        near, close = speller(lex).nearest(word)
+        return Conversion(text, shown, ignored=lat.ignored, error=UnknownWord(word, near, close))
     if not lat.words:
         return Conversion(text, shown, ignored=lat.ignored,
                           error=InputError("There is no instruction there, only words I ignore "

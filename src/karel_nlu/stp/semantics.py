@@ -305,6 +305,8 @@ class Actions:
             return None
         if det.text in ("these", "those") and not nom.plural:
             return None
+        if d == "no":
+            return nom.with_(det="a", count=0)  # "there are no diamonds": none of them
         out = nom.with_(det=d)
         if det.text == "another":
             out = out.with_(other=True)

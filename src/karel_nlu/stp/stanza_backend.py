@@ -607,7 +607,7 @@ def from_ud(sentence: UDSentence, lex: Lexicon | None = None) -> Conversion:
     if lat.unknown:
         word = lat.unknown[0]
         return Conversion(sentence.text, shown, ignored=lat.ignored,
-                          error=UnknownWord(word, speller(lex).nearest(word)))
+                          error=UnknownWord(word, *speller(lex).nearest(word)))
     try:
         alts = _TreeReader(sentence, lex).readings()
     except _NoSense as exc:

@@ -33,10 +33,15 @@ class InputError(KarelError):
 class UnknownWord(KarelError):
     kind = "unknown_word"
 
-    def __init__(self, word: str, nearest: list[str]):
+    def __init__(self, word: str, nearest: list[str], close: bool = True):
         self.word = word
         self.nearest = nearest
-        hint = f" Did you mean {_or(nearest)}?" if nearest else ""
+        if not nearest:
+            hint = ""
+        elif close:
+            hint = f" Did you mean {_or(nearest)}?"
+        else:
+            hint = f" The words I know that look most like it are {_or(nearest).replace(' or ', ' and ')}."
         super().__init__(f"I don't know the word '{word}'.{hint}")
 
 
@@ -195,10 +200,14 @@ class Speller:
         best = scored[0][0]
         return [w for d, _, w in scored if d == best][:4]
 
-    def nearest(self, word: str, n: int = 3) -> list[str]:
-        """For an error message: the closest known words, any first letter."""
-        scored = sorted((edit_distance(word, w, 3), w) for w in self.vocab if len(w) > 2)
-        return [w for d, w in scored[:n] if d <= 3]
+    def nearest(self, word: str, n: int = 3) -> tuple[list[str], bool]:
+        """For an error message: the known words most like this one, and
+        whether they are close enough to be a likely slip."""
+        limit = max(3, len(word))
+        scored = sorted((edit_distance(word, w, limit), w) for w in self.vocab if len(w) > 2 and w.isalpha())
+        best = [(d, w) for d, w in scored[:n] if d <= limit]
+        close = bool(best) and best[0][0] <= max(1, len(word) // 3) and best[0][1][:1] == word[:1]
+        return [w for _, w in best], close
 
 
 @lru_cache(maxsize=4)
