@@ -62,8 +62,12 @@ superlatives:
 positions:
   left: [left, "left hand", "left-hand", lefthand]
   right: [right, "right hand", "right-hand", righthand]
-  front: [front, top, upper, far, north, northern, "far side"]
-  back: [back, bottom, lower, near, rear, south, southern, "near side"]
+  front: [front, far, north, northern, "far side"]
+  back: [back, near, rear, south, southern, "near side"]
+  # Of a region, top and bottom are north and south, as the map is drawn;
+  # of things in a stack, the upper and the lower one.
+  top: [top, upper, uppermost]
+  bottom: [bottom, lower, lowest, botton]
   centre: [centre, center, middle, central]
   east: [east, eastern]
   west: [west, western]

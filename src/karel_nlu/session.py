@@ -8,12 +8,13 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from karel_nlu import dialogue as dlg
 from karel_nlu.errors import KarelError
 from karel_nlu.ptr.interpret import Outcome, execute
 from karel_nlu.ptr.memory import Memory
 from karel_nlu.ptr.referents import Ambiguous, Context, candidates
-from karel_nlu.stp.convert import convert
-from karel_nlu.stp.predicate import Entity
+from karel_nlu.stp.convert import Conversion, Reading, convert
+from karel_nlu.stp.predicate import Entity, Predicate, Relation
 from karel_nlu.world.model import World
 
 OUTSIDE = ("I am Karel, a robot in this grid world: I can move around, pick things up, put them "
@@ -38,8 +39,13 @@ class Response:
     world_changed: bool = False
 
 
+CORRECTION = re.compile(r"^\s*(?:no|nope|not that(?: one)?|wrong one|i meant|i mean)\s*[,.;:!]*\s+(?:i meant\s+|i mean\s+)?(.+?)\s*[.!]?\s*$",
+                        re.I)
+
+
 class Session:
-    def __init__(self, world: World, *, ask: bool = True):
+    def __init__(self, world: World, *, ask: bool = True, taught: dlg.Taught | None = None,
+                 learn: bool = True):
         self.initial = world
         self.world = world
         self.memory = Memory()
@@ -48,12 +54,24 @@ class Session:
         self.redo_stack: list[tuple[World, Memory]] = []
         self.pending: Pending | None = None
         self.history: list[Outcome] = []
+        self.learn = learn  # save taught words to the user knowledge file
+        if taught is None:
+            try:
+                taught = dlg.Taught.load() if learn else dlg.Taught()
+            except KarelError:
+                taught = dlg.Taught()  # a broken user file must not stop Karel; `karel` reports it
+        self.dialogue = dlg.DialogueState(taught=taught, history=self.history, world_name=world.name)
+        self.lex = taught.lexicon(world_name=world.name)
+
+    def _relearn(self) -> None:
+        self.lex = self.dialogue.taught.lexicon(world_name=self.world.name)
+        if self.learn:
+            self.dialogue.taught.save()
 
     # ----- history -----------------------------------------------------------
     def _commit(self, outcome: Outcome) -> None:
-        if outcome.world is not self.world:
-            self.undo_stack.append((self.world, self.memory))
-            self.redo_stack.clear()
+        self.undo_stack.append((self.world, self.memory))
+        self.redo_stack.clear()
         self.world, self.memory = outcome.world, outcome.memory
         self.history.append(outcome)
 
@@ -77,6 +95,8 @@ class Session:
         self.undo_stack.append((self.world, self.memory))
         self.world, self.memory = self.initial, Memory()
         self.pending = None
+        self.dialogue.world_name = self.world.name
+        self.lex = self.dialogue.taught.lexicon(world_name=self.world.name)
 
     # ----- one line ------------------------------------------------------------
     def handle(self, line: str) -> Response:
@@ -84,8 +104,120 @@ class Session:
             answered = self._answer(line)
             if answered is not None:
                 return answered
-        out = execute(line, self.world, self.memory, ask=self.ask)
-        return self._respond(out, line)
+        special = self._special(line)
+        if special is not None:
+            return special
+        return self._respond(self._execute(line), line)
+
+    def _execute(self, text, choices: dict | None = None) -> Outcome:
+        return execute(text, self.world, self.memory, ask=self.ask, choices=choices, lex=self.lex,
+                       dialogue=self.dialogue)
+
+    # ----- what a conversation adds: teaching, undo, corrections -------------------------
+    def _special(self, line: str) -> Response | None:
+        if dlg.UNDO.match(line):
+            return Response("done", self.undo(), None, True)
+        m = dlg.SYNONYM.match(line)
+        if m and not convert(line, self.lex).readings:
+            return self._teach_synonym(m.group(1).lower().strip(), m.group(2).lower().strip())
+        m = dlg.KIND.match(line)
+        if m:
+            return self._teach_kind(m.group(1).lower(), m.group(3))
+        m = dlg.NAME.match(line)
+        if m and m.group(2).lower() not in self.lex.senses:
+            return self._teach_name(m.group(1), m.group(2).lower())
+        m = CORRECTION.match(line)
+        if m and self.history:
+            return self._correct(m.group(1))
+        return None
+
+    def _fits_world(self, e: Entity) -> bool:
+        try:
+            return bool(candidates(e.with_(det="a"), Context(self.world, self.memory, dialogue=self.dialogue)))
+        except KarelError:
+            return False
+
+    def _teach_synonym(self, word: str, known: str) -> Response:
+        if word == known:
+            return Response("error", "A word that means itself teaches me nothing.")
+        try:
+            dlg.add_synonym(self.lex if self.lex is not self.dialogue.taught.lexicon() else
+                            self.dialogue.taught.lexicon(), word, known)
+        except KarelError as exc:
+            return Response("error", exc.message)
+        self.dialogue.taught.synonyms[word] = known
+        self._relearn()
+        return Response("done", f"I understand: '{word}' means '{known}'.")
+
+    def _teach_name(self, description: str, name: str) -> Response:
+        conv = convert(description if description.split()[0] in ("the", "a", "that", "this", "it")
+                       else f"the {description}", self.lex)
+        desc = next((_fragment(r) for r in conv.readings if _fragment(r) is not None), None)
+        if desc is None:
+            return Response("error", f"I don't understand which thing '{description}' is.")
+        from karel_nlu.ptr.referents import ground
+
+        try:
+            g = ground(desc, Context(self.world, self.memory, dialogue=self.dialogue))
+        except Ambiguous as exc:
+            return Response("error", exc.message + " Please name one thing at a time.")
+        except KarelError as exc:
+            return Response("error", exc.message)
+        if g.mode != "one" or not isinstance(g.single, str):
+            return Response("error", "I can only give a name to one thing.")
+        from karel_nlu.ptr.describe import describe
+
+        self.dialogue.taught.names.setdefault(self.world.name, {})[name] = g.single
+        self._relearn()
+        self.memory = self.memory.mention([g.single])
+        return Response("done", f"OK: I will call {describe(self.world, g.single)} '{name}'.")
+
+    def _teach_kind(self, kind: str, parts_text: str) -> Response:
+        parts: list[dlg.Part] = []
+        for n, words in dlg.parse_parts(parts_text):
+            conv = convert(f"the {words}", self.lex)
+            desc = next((_fragment(r) for r in conv.readings if _fragment(r) is not None), None)
+            from karel_nlu.knowledge import knowledge
+
+            if desc is None or desc.kind not in knowledge().types:
+                return Response("error", f"I don't know what '{words}' is, so I can't learn '{kind}'.")
+            color = desc.colors[0] if desc.colors else None
+            parts.extend(dlg.Part(desc.kind, color) for _ in range(n))
+        if len(parts) < 2:
+            return Response("error", f"A {kind} needs at least two parts.")
+        from karel_nlu.world import physics
+        from karel_nlu.world.model import Thing
+
+        for below, above in zip(parts, parts[1:]):
+            why = physics.support_problem(Thing("a", below.kind), Thing("b", above.kind))
+            if why:
+                return Response("error", f"That can't be built: {why}.")
+        self.dialogue.taught.kinds[kind] = parts
+        self._relearn()
+        listed = ", ".join(f"a {p.color + ' ' if p.color else ''}{p.kind}" for p in parts)
+        return Response("done", f"I understand: a {kind} is a stack of, from the bottom up: {listed}.")
+
+    def _correct(self, text: str) -> Response:
+        """"No, the blue one": do the last instruction again, with this
+        description in place of the one it corrects."""
+        last = self.history[-1]
+        conv = convert(text if text.split()[0] in ("the", "a", "that", "this") else f"the {text}", self.lex)
+        new = next((_fragment(r) for r in conv.readings if _fragment(r) is not None), None)
+        if new is None or last.reading is None:
+            return Response("error", "I don't understand what you want me to change.")
+        old = _correctable(last.reading.predicates, new, self._fits_world)
+        if old is None:
+            return Response("error", "I don't know which part of the last instruction that corrects.")
+        merged = _merge(old, new)
+        reading = Reading(tuple(_replace_entity(p, old, merged) for p in last.reading.predicates),
+                          last.reading.cost)
+        self.undo()
+        self.history.pop()
+        out = self._execute(Conversion(f"{last.conversion.text} ({text})", last.conversion.words, (reading,)))
+        if out.status != "done":
+            self.redo()
+            self.history.append(last)
+        return self._respond(out, text)
 
     def _respond(self, out: Outcome, line: str, choices: dict | None = None) -> Response:
         if out.status == "clarify" and out.question is not None:
@@ -99,8 +231,10 @@ class Session:
         if out.status == "error" and _outside(out):
             out.message = f"{_outside_reason(out)} {OUTSIDE}"
         changed = out.status == "done" and out.world is not self.world
-        if out.status in ("done", "answer"):
+        if out.status == "done":
             self._commit(out)
+        elif out.status == "answer":
+            self.memory = out.memory
         msg = out.message
         if out.guesses:
             msg = " ".join(out.guesses) + " " + msg
@@ -117,7 +251,7 @@ class Session:
         if choice is None:
             choice = self._pick_by_words(line, options, p.question.entity)
         if choice is None:
-            conv = convert(line)
+            conv = convert(line, self.lex)
             if conv.error is None and any(_is_command(r) for r in conv.readings):
                 self.pending = None
                 return None  # a new instruction
@@ -127,13 +261,12 @@ class Session:
             p.asked = asked
             return Response("clarify", asked)
         choices = {**p.choices, p.question.entity: options[choice]}
-        out = execute(p.text, self.world, self.memory, ask=self.ask, choices=choices)
-        return self._respond(out, p.text, choices)
+        return self._respond(self._execute(p.text, choices), p.text, choices)
 
     def _pick_by_words(self, line: str, options: list, entity: Entity) -> int | None:
-        conv = convert(line)
+        conv = convert(line, self.lex)
         if conv.error is not None:
-            conv = convert(f"the {line} one")
+            conv = convert(f"the {line} one", self.lex)
             if conv.error is not None:
                 return None
         for r in conv.readings:
@@ -150,6 +283,54 @@ class Session:
             if len(hit) == 1:
                 return hit[0]
         return None
+
+
+def _entities(p: Predicate):
+    for x in (p.object, p.goal):
+        if isinstance(x, Entity):
+            yield x
+            for r in x.relations:
+                for lm in r.landmarks:
+                    if isinstance(lm, Entity):
+                        yield lm
+        elif isinstance(x, Predicate):
+            yield from _entities(x)
+
+
+def _correctable(preds: tuple[Predicate, ...], new: Entity, fits) -> Entity | None:
+    """The description a correction replaces: the first (object first, then
+    landmarks) that, corrected, still describes something in the world."""
+    all_e = [e for p in preds for e in _entities(p) if e.kind not in ("robot",) and not e.pronoun]
+    if new.kind != "thing" or new.pronoun != "one":
+        all_e = [e for e in all_e if e.kind == new.kind] or all_e
+    for e in all_e:
+        if fits(_merge(e, new)):
+            return e
+    return None
+
+
+def _merge(old: Entity, new: Entity) -> Entity:
+    if new.pronoun == "one" and new.kind == "thing":
+        return old.with_(colors=new.colors or old.colors, size=new.size or old.size,
+                         positions=new.positions or old.positions, relations=new.relations or old.relations,
+                         superlative=new.superlative or old.superlative, ordinal=new.ordinal)
+    return new.with_(det=new.det or old.det)
+
+
+def _replace_entity(p: Predicate, old: Entity, new: Entity) -> Predicate:
+    from dataclasses import replace
+
+    def fix(x):
+        if isinstance(x, Entity):
+            if x == old:
+                return new
+            return x.with_(relations=tuple(replace(r, landmarks=tuple(fix(lm) for lm in r.landmarks))
+                                           for r in x.relations))
+        if isinstance(x, Predicate):
+            return replace(x, object=fix(x.object), goal=fix(x.goal))
+        return x
+
+    return fix(p)
 
 
 def _fragment(reading) -> Entity | None:

@@ -332,7 +332,88 @@ def _robot_at(world: World, r: Relation | None, ctx: Context) -> bool:
     return False
 
 
-_HANDLERS = {"where": _where, "what": _what, "color": _color, "count": _count, "yes-no": _yes_no,
+# ----- the past and the people ---------------------------------------------------------
+_TAKE_VERBS = ("lift", "hold", "take", "collect")
+
+
+def _events(ctx: Context):
+    """(outcome, step) pairs of everything done so far, most recent first."""
+    history = ctx.dialogue.history if ctx.dialogue is not None else []
+    for out in reversed(history):
+        for d in reversed(out.done):
+            for step in reversed(d.plan.steps):
+                yield out, step
+
+
+def _what_did(p: Predicate, ctx: Context) -> Answer:
+    history = ctx.dialogue.history if ctx.dialogue is not None else []
+    if not history:
+        return Answer("text", None, "I haven't done anything yet.", [])
+    last = history[-1]
+    ids = [m for d in last.done for s in d.plan.steps for m in s.moved]
+    said = last.conversion.text.strip() if last.conversion else ""
+    return Answer("text", said, f"{last.message} (You said: '{said}'.)", ids)
+
+
+def _past_match(p: Predicate, ctx: Context, step) -> bool:
+    if p.verb in _TAKE_VERBS:
+        return step.kind == "take"
+    return step.kind in ("take", "place", "travel", "release")
+
+
+def _did(p: Predicate, ctx: Context) -> Answer:
+    wanted = set(x for x in _matching(p.object.with_(det="a"), ctx) if isinstance(x, str))
+    phrase = p.object.text()
+    for out, step in _events(ctx):
+        hit = [m for m in step.moved if m in wanted]
+        if hit and _past_match(p, ctx, step):
+            said = out.conversion.text.strip() if out.conversion else ""
+            return Answer("yes", True, f"Yes: I {step.text} when you said '{said}'.", hit)
+    verb = {"lift": "picked up", "hold": "held", "put": "put down", "drop": "dropped"}.get(p.verb, p.verb + "d")
+    return Answer("no", False, f"No, I have not {verb} {phrase}.", [])
+
+
+def _why(p: Predicate, ctx: Context) -> Answer:
+    wanted = set(x for x in _matching(p.object.with_(det="a"), ctx) if isinstance(x, str))
+    phrase = p.object.text()
+    for out, step in _events(ctx):
+        hit = [m for m in step.moved if m in wanted]
+        if hit and _past_match(p, ctx, step):
+            if step.reason:
+                return Answer("text", step.reason, _cap(step.reason) + ".", hit)
+            said = out.conversion.text.strip() if out.conversion else ""
+            return Answer("text", said, f"Because you asked me to: '{said}'.", hit)
+    verb = {"lift": "picked up", "move": "moved", "put": "put"}.get(p.verb, p.verb + "d")
+    return Answer("no", False, f"I haven't {verb} {phrase}, so there is no reason to give.", [])
+
+
+def _own(p: Predicate, ctx: Context) -> Answer:
+    owner = "speaker" if p.subject is None or p.subject.kind == "speaker" else "robot"
+    owned = ctx.dialogue.ownership.of(owner) if ctx.dialogue is not None else set()
+    found = [x for x in _matching(p.object.with_(det="a"), ctx) if isinstance(x, str) and x in owned]
+    if found:
+        return Answer("yes", True, f"Yes, {_list(ctx.world, found)}.", found)
+    if not owned:
+        return Answer("no", False, "No: you haven't told me that anything is yours.", [])
+    return Answer("no", False, "No.", [])
+
+
+def _own_claim(p: Predicate, ctx: Context) -> Answer:
+    """"The blue pyramid is mine": not a fact the world can check, so it is
+    remembered, not acted on."""
+    g = ground(p.object, ctx)
+    ids = [x for x in g.options if isinstance(x, str)]
+    owner = p.subject.kind if p.subject is not None else "speaker"
+    if ctx.dialogue is None:
+        return Answer("text", None, "I can't remember that here.", ids)
+    ctx.dialogue.ownership.give(owner, ids)
+    whose = "yours" if owner == "speaker" else "mine"
+    return Answer("text", whose, f"I'll remember that {_list(ctx.world, ids)} {'is' if len(ids) == 1 else 'are'} {whose}.",
+                  ids)
+
+
+_HANDLERS = {"what-did": _what_did, "did": _did, "why": _why, "own": _own, "own-claim": _own_claim,
+             "where": _where, "what": _what, "color": _color, "count": _count, "yes-no": _yes_no,
              "exists": _exists, "can": _can, "which": _which, "what-is": _what_is}
 
 _ = (View, where)

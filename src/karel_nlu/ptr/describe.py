@@ -7,7 +7,7 @@ from __future__ import annotations
 from collections import Counter
 
 from karel_nlu.ptr.spatial import ROBOT, Group, Place
-from karel_nlu.world.model import World
+from karel_nlu.world.model import View, World
 
 
 def _words(world: World, tid: str, level: int) -> str:
@@ -27,8 +27,17 @@ def where(world: World, tid: str) -> str:
     box = world.container_of(tid)
     if box:
         return f"in {describe(world, box)}"
-    x, y = world.display(world.cell_of(tid), world.level_of(tid))
+    cell = world.cell_of(tid)
+    x, y = world.display(cell, world.level_of(tid))
+    if world.view is View.TOP and len(world.stack(cell)) > 1:
+        below = world.below(tid)
+        on = f"on {_bare(world, below)}" if below else "on the floor"
+        return f"at ({x}, {y}) {on}"
     return f"at ({x}, {y})"
+
+
+def _bare(world: World, tid: str) -> str:
+    return f"the {_words(world, tid, 1)}"
 
 
 def describe(world: World, ref, among: list | None = None) -> str:

@@ -98,7 +98,7 @@ class _Attempt:
 
 
 def _try(reading: Reading, world: World, memory: Memory, lex: Lexicon, ask: bool,
-         choices: dict) -> _Attempt:
+         choices: dict, dialogue=None) -> _Attempt:
     att = _Attempt(reading)
     w, mem = world, memory
     mentioned: list[str] = []  # things named so far in this instruction ("the other block")
@@ -106,7 +106,7 @@ def _try(reading: Reading, world: World, memory: Memory, lex: Lexicon, ask: bool
     for k, pred in enumerate(preds):
         p = infer(pred)
         then_it = k + 1 < len(preds) and _acts_on_it(preds[k + 1])
-        ctx = Context(w, mem, mentioned=mentioned, choices=choices, then_it=then_it)
+        ctx = Context(w, mem, mentioned=mentioned, choices=choices, then_it=then_it, dialogue=dialogue)
         try:
             intent = schemas.build(p, ctx, lex)
             plan = planner.plan(w, intent.goal)
@@ -114,7 +114,7 @@ def _try(reading: Reading, world: World, memory: Memory, lex: Lexicon, ask: bool
             if not ask and exc.options:
                 # No questions: take the option whose plan is simplest,
                 # trying the whole reading again from the start for each.
-                best = _best_choice(reading, exc, world, memory, lex, choices)
+                best = _best_choice(reading, exc, world, memory, lex, choices, dialogue)
                 if best is not None:
                     return best
             att.error = exc
@@ -145,7 +145,7 @@ def _acts_on_it(p: Predicate) -> bool:
 
 
 def _best_choice(reading: Reading, exc: Ambiguous, world: World, memory: Memory, lex: Lexicon,
-                 choices: dict) -> _Attempt | None:
+                 choices: dict, dialogue=None) -> _Attempt | None:
     best = None
 
     def free(o) -> bool:
@@ -156,7 +156,7 @@ def _best_choice(reading: Reading, exc: Ambiguous, world: World, memory: Memory,
     options = list(exc.options)
     for group in ([o for o in options if free(o)], [o for o in options if not free(o)]):
         for option in group[:24]:
-            att = _try(reading, world, memory, lex, False, {**choices, exc.entity: option})
+            att = _try(reading, world, memory, lex, False, {**choices, exc.entity: option}, dialogue)
             if att.error is None and (best is None or _simplicity(att) < _simplicity(best)):
                 best = att
     return best
@@ -206,7 +206,7 @@ _ERROR_ORDER = {"ambiguous": 0, "impossible": 1, "no_plan": 2, "action": 3, "no_
 
 
 def execute(text: str | Conversion, world: World, memory: Memory | None = None, *, ask: bool = True,
-            choices: dict | None = None, lex: Lexicon | None = None) -> Outcome:
+            choices: dict | None = None, lex: Lexicon | None = None, dialogue=None) -> Outcome:
     """Understand and carry out one line. The given world is never changed:
     the outcome carries the new one (all or nothing)."""
     lex = lex or lexicon()
@@ -216,12 +216,12 @@ def execute(text: str | Conversion, world: World, memory: Memory | None = None, 
     if conv.error:
         return Outcome("error", conv.error.message, world, memory, conv, trace=trace, error=conv.error)
     if conv.readings and any(p.question for p in conv.readings[0].predicates):
-        return _ask(conv, world, memory, lex, trace, choices or {}, ask)
+        return _ask(conv, world, memory, lex, trace, choices or {}, ask, dialogue)
     attempts = []
     for r in conv.readings:  # cheapest first: a dearer reading never beats a cheaper success
         if any(a.error is None and a.reading.cost < r.cost for a in attempts):
             break
-        attempts.append(_try(r, world, memory, lex, ask, choices or {}))
+        attempts.append(_try(r, world, memory, lex, ask, choices or {}, dialogue))
     good = [a for a in attempts if a.error is None]
     if good:
         best = min(good, key=_rank)
@@ -241,7 +241,7 @@ def execute(text: str | Conversion, world: World, memory: Memory | None = None, 
 
 
 def _ask(conv: Conversion, world: World, memory: Memory, lex: Lexicon, trace: list, choices: dict,
-         ask: bool) -> Outcome:
+         ask: bool, dialogue=None) -> Outcome:
     """A question or a statement: answered from the world, which stays as it is."""
     from karel_nlu.ptr import answers
 
@@ -250,7 +250,7 @@ def _ask(conv: Conversion, world: World, memory: Memory, lex: Lexicon, trace: li
         if len(r.predicates) != 1 or not r.predicates[0].question:
             continue
         p = r.predicates[0]
-        ctx = Context(world, memory, choices=choices)
+        ctx = Context(world, memory, choices=choices, dialogue=dialogue)
         try:
             if p.question == "claim":
                 ok, why = answers.check(p, ctx)
@@ -338,15 +338,47 @@ def compress(actions) -> str:
 
 
 def _summary(att: _Attempt) -> str:
-    parts = []
-    for d in att.done:
-        texts = [s.text for s in d.plan.steps if not s.reason and s.text]
-        if texts:
-            parts.append(", then ".join(texts))
-    if not parts:
-        return "Done: nothing needed doing."
-    s = "; ".join(parts)
-    return "I " + s + "."
+    steps = [st for d in att.done for st in d.plan.steps if st.text]
+    return narrate(steps) if steps else "Done: nothing needed doing."
 
 
-_ = Entity
+def narrate(steps) -> str:
+    """The plan in sentences: a take and a put of the same thing become a
+    move, and what was done for a subgoal says why first:
+    "To clear the red block so that I could pick it up, I moved the yellow
+    pyramid to (1, 2). Then I took the red block and put it on the white block."
+    """
+    merged: list[tuple[str, str | None]] = []
+    i = 0
+    while i < len(steps):
+        a = steps[i]
+        b = steps[i + 1] if i + 1 < len(steps) else None
+        if (b is not None and a.kind == "take" and b.kind == "place" and a.moved == b.moved and a.reason == b.reason
+                and a.reason):
+            where = b.text.split(" down ", 1)[-1] if " down at " in b.text else b.text.split(" ", 1)[-1]
+            merged.append((f"moved {a.text.split(' ', 1)[1]} to {where.replace('at ', '', 1)}", a.reason))
+            i += 2
+            continue
+        merged.append((a.text, a.reason))
+        i += 1
+    sentences: list[str] = []
+    plain: list[str] = []
+    for text, reason in merged:
+        if reason:
+            if plain:
+                sentences.append(" and ".join(plain))
+                plain = []
+            sentences.append(f"{reason[0].upper()}{reason[1:]}, I {text}")
+        else:
+            plain.append(text)
+    if plain:
+        sentences.append(("Then I " if sentences else "I ") + ", then ".join(plain)
+                         if len(plain) > 2 else ("Then I " if sentences else "I ") + " and ".join(plain))
+    out = []
+    for k, s in enumerate(sentences):
+        if k and not s.startswith(("Then", "To", "So")) and s[:1].islower():
+            s = "Then I " + s
+        elif not s.startswith(("I ", "Then", "To")) and s[:1].islower():
+            s = "I " + s
+        out.append(s.rstrip(".") + ".")
+    return " ".join(out)

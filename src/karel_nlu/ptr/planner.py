@@ -42,6 +42,7 @@ class Step:
     actions: tuple[Action, ...]
     reason: str | None = None  # "to clear the red block so that I could pick it up"
     moved: tuple[str, ...] = ()  # things this step moved
+    kind: str = ""  # take / place / travel / turn / release / create: for questions about the past
 
 
 @dataclass
@@ -170,12 +171,13 @@ class _Planner:
         self.steps: list[Step] = []
         self.deadline = deadline
 
-    def run(self, acts: list[Action], text: str, reason: str | None = None, moved: tuple[str, ...] = ()):
+    def run(self, acts: list[Action], text: str, reason: str | None = None, moved: tuple[str, ...] = (),
+            kind: str = ""):
         w = self.world
         for a in acts:
             w = A.apply(w, a)
         self.world = w
-        self.steps.append(Step(text, tuple(acts), reason, moved))
+        self.steps.append(Step(text, tuple(acts), reason, moved, kind))
 
     def name(self, tid: str) -> str:
         from karel_nlu.ptr.describe import describe
@@ -200,7 +202,8 @@ class _Planner:
         spot = self.aside_spot(held, avoid=set())
         name = self.name(held)
         acts = self.go_to_column(spot) + [A.RELEASE]
-        self.run(acts, f"put {name} down at {self.cell_text(spot)}", f"to free my gripper {purpose}", (held,))
+        self.run(acts, f"put {name} down at {self.cell_text(spot)}", f"to free my gripper {purpose}", (held,),
+                 "place")
 
     def clear(self, tid: str, purpose: str, avoid: set[Cell]) -> None:
         """Move whatever is on top of tid somewhere sensible."""
@@ -214,10 +217,10 @@ class _Planner:
             spot = self.aside_spot(top, avoid | {self.world.cell_of(tid)})
             name = self.name(top)
             acts = self.go_to_column(self.world.cell_of(top)) + [A.GRAB]
-            self.run(acts, f"took {name}", f"to clear {self.name(tid)} {purpose}", (top,))
+            self.run(acts, f"took {name}", f"to clear {self.name(tid)} {purpose}", (top,), "take")
             acts = self.go_to_column(spot) + [A.RELEASE]
             self.run(acts, f"put {name} down at {self.cell_text(spot)}",
-                     f"to clear {self.name(tid)} {purpose}", (top,))
+                     f"to clear {self.name(tid)} {purpose}", (top,), "place")
 
     def take(self, tid: str, purpose: str = "so that I could pick it up", avoid: set[Cell] = frozenset(),
              bag: bool = False) -> None:
@@ -245,7 +248,7 @@ class _Planner:
             acts = acts + [Action("pick", t.type, inside=inside)]
         else:
             acts = acts + [Action("grab", inside=inside)]
-        self.run(acts, f"picked up {name}" if countable else f"took {name}", moved=(tid,))
+        self.run(acts, f"picked up {name}" if countable else f"took {name}", moved=(tid,), kind="take")
 
     def place_held(self, target: Target) -> None:
         held = self.world.robot.holding
@@ -254,7 +257,7 @@ class _Planner:
         self._check_target(t, target)
         name = self.name(held)
         acts = self.go_to_column(target.cell) + [Action("release", inside=target.into is not None)]
-        self.run(acts, f"put {name} {self.target_text(target)}", moved=(held,))
+        self.run(acts, f"put {name} {self.target_text(target)}", moved=(held,), kind="place")
 
     def put_item(self, item: str, target: Target) -> None:
         t = physics.kind(item)
@@ -264,7 +267,7 @@ class _Planner:
 
         self._check_target(Thing("__new__", item, None, None, t.height), target)
         acts = self.go_to_column(target.cell) + [Action("put", item, inside=target.into is not None)]
-        self.run(acts, f"put a {item} {self.target_text(target)}")
+        self.run(acts, f"put a {item} {self.target_text(target)}", kind="create")
 
     def _check_target(self, t, target: Target) -> None:
         w = self.world
@@ -345,21 +348,24 @@ class _Planner:
             if lit.keep_holding:
                 level = self.world.height_at(target.cell) if self.world.view is View.SIDE else None
                 self.run(path(self.world, target.cell, level, self.deadline),
-                         f"carried {self.name(lit.thing)} {self.target_text(target)}")
+                         f"carried {self.name(lit.thing)} {self.target_text(target)}", moved=(lit.thing,),
+                         kind="travel")
             else:
                 self.place_held(target)
         elif isinstance(lit, Created):
             self.put_item(lit.item, lit.target)
         elif isinstance(lit, RobotAt):
-            self.run(path(self.world, lit.cell, lit.level, self.deadline), f"went to {self.cell_text(lit.cell)}")
+            self.run(path(self.world, lit.cell, lit.level, self.deadline), f"went to {self.cell_text(lit.cell)}",
+                     kind="travel")
         elif isinstance(lit, Facing):
-            self.run(_turns(w.robot.facing, lit), f"turned to face {_facing_text(w.robot.facing, lit)}")
+            self.run(_turns(w.robot.facing, lit), f"turned to face {_facing_text(w.robot.facing, lit)}",
+                     kind="turn")
         elif isinstance(lit, Released):
             held = w.robot.holding
             if held is None:
                 raise NoPlan("I am not holding anything.")
             name = self.name(held)
-            self.run([A.RELEASE], f"let go of {name}", moved=(held,))
+            self.run([A.RELEASE], f"let go of {name}", moved=(held,), kind="release")
         elif isinstance(lit, Grasped):
             if w.robot.holding is not None:
                 raise NoPlan(f"My gripper is already closed on {self.name(w.robot.holding)}.")

@@ -12,7 +12,7 @@ it). Superlatives, ordinals and position words pick among what is left.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Union
+from typing import Any, Union
 
 from karel_nlu.errors import KarelError
 from karel_nlu.ptr import spatial
@@ -48,6 +48,7 @@ class Context:
     guesses: list[str] = field(default_factory=list)  # "By 'it', I assume you mean ..."
     choices: dict = field(default_factory=dict)  # entity -> chosen referent (after a question)
     then_it: bool = False  # the next command of the sentence acts on "it"
+    dialogue: Any = None  # dialogue.DialogueState: taught names and kinds, ownership, history
 
 
 @dataclass(frozen=True)
@@ -146,6 +147,12 @@ def candidates(e: Entity, ctx: Context) -> list[Referent]:
         return [Place(frozenset([world.robot.cell]), "here", world.robot.level)]
     if kind in ("region", "board", "cell"):
         return _places(e, kind, ctx)
+    if kind == "name":
+        names = ctx.dialogue.names if ctx.dialogue is not None else {}
+        tid = names.get(e.name or e.noun)
+        return [tid] if tid in world.things else []
+    if kind == "defined":
+        return _pick(e, [g for g in _defined(e, ctx) if _relations_hold(g, e.relations, ctx)], ctx)
     if kind == "conj":
         return _conj(e, ctx)
     pool = _pool(e, kind, ctx)
@@ -260,6 +267,21 @@ def _groups(e: Entity, ctx: Context, member_kind: str | None = None) -> list[Ref
         if e.other and any(t in ctx.mentioned for t in g.ids):
             continue
         out.append(g)
+    return out
+
+
+def _defined(e: Entity, ctx: Context) -> list[Referent]:
+    """Stacks that fit a kind the user defined ("a steeple is a stack of two
+    green blocks and a pyramid"): the parts bottom to top, nothing else."""
+    parts = ctx.dialogue.kinds.get(e.noun, []) if ctx.dialogue is not None else []
+    world = ctx.world
+    out = []
+    for cell, stack in sorted(world.stacks.items()):
+        for start in range(0, len(stack) - len(parts) + 1):
+            run = stack[start:start + len(parts)]
+            if all(world.things[t].type == p.kind and (p.color is None or world.things[t].color == p.color)
+                   for t, p in zip(run, parts)) and len(run) == len(parts):
+                out.append(Group(run))
     return out
 
 
@@ -424,7 +446,8 @@ def _bottom(ref: Referent) -> str:
 
 
 _SIDE_SUPERLATIVE = {"left": "leftmost", "right": "rightmost", "back": "backmost", "front": "frontmost",
-                     "east": "rightmost", "west": "leftmost", "north": "frontmost", "south": "backmost"}
+                     "east": "rightmost", "west": "leftmost", "north": "frontmost", "south": "backmost",
+                     "top": "top", "bottom": "bottom"}
 
 
 def _as_lm(ref: Referent) -> Landmark:
@@ -449,6 +472,11 @@ def _superlative(name: str, pool: list[Referent], ctx: Context) -> list[Referent
     if name in ("frontmost", "backmost"):
         sign = -1 if name == "frontmost" else 1  # the front is north, away from the viewer
         return _extreme(pool, lambda r: sign * pt(r)[1])
+    if name in ("top", "bottom"):
+        # "the top one": the upper of things stacked, else the one furthest north
+        sign = -1 if name == "top" else 1
+        pool = _extreme(pool, lambda r: sign * _level(world, r))
+        return _extreme(pool, lambda r: sign * pt(r)[1]) if world.view is not View.SIDE else pool
     if name in ("topmost", "bottommost"):
         sign = -1 if name == "topmost" else 1
         return _extreme(pool, lambda r: sign * _level(world, r))

@@ -147,8 +147,10 @@ def region(world: World, noun: str, positions: tuple[str, ...] = ()) -> list[Pla
     if noun == "board":
         return [Place(frozenset(world.cells()), "the board")]
     if noun == "corner":
-        corners = {(1, 1): {"left", "back", "west", "south"}, (w, 1): {"right", "back", "east", "south"},
-                   (1, d): {"left", "front", "west", "north"}, (w, d): {"right", "front", "east", "north"}}
+        corners = {(1, 1): {"left", "back", "bottom", "west", "south"},
+                   (w, 1): {"right", "back", "bottom", "east", "south"},
+                   (1, d): {"left", "front", "top", "west", "north"},
+                   (w, d): {"right", "front", "top", "east", "north"}}
         if side:
             corners = {(1, 1): {"left", "west", "front", "back"}, (w, 1): {"right", "east", "front", "back"}}
         out = [Place(frozenset([c]), _corner_name(tags)) for c, tags in corners.items() if pos <= tags]
@@ -172,9 +174,9 @@ def _lines(world: World, noun: str, pos: set[str]) -> list[Place]:
     w, d = world.width, world.depth
     if noun == "row":
         rows = {y: Place(frozenset((x, y) for x in range(1, w + 1)), f"row {y}") for y in range(1, d + 1)}
-        if pos & {"back", "south"}:
+        if pos & {"back", "bottom", "south"}:
             return [rows[1]]
-        if pos & {"front", "north"}:
+        if pos & {"front", "top", "north"}:
             return [rows[d]]
         if "centre" in pos:
             return [rows[y] for y in sorted({(d + 1) // 2, d // 2 + 1})]
@@ -207,7 +209,7 @@ def _unique(places: list[Place]) -> list[Place]:
 
 
 _EDGE_TAGS = {"the left edge": {"left", "west"}, "the right edge": {"right", "east"},
-              "the top edge": {"front", "north"}, "the bottom edge": {"back", "south"}}
+              "the top edge": {"front", "top", "north"}, "the bottom edge": {"back", "bottom", "south"}}
 
 
 def _edges(world: World) -> list[Place]:
@@ -234,8 +236,8 @@ def _halves(world: World) -> dict[str, Place]:
     out = {"left": Place(frozenset(c for c in cells if c[0] <= w / 2), "the left half"),
            "right": Place(frozenset(c for c in cells if c[0] > w / 2), "the right half")}
     if world.view is not View.SIDE:
-        out["front"] = Place(frozenset(c for c in cells if c[1] > d / 2), "the top half")
-        out["back"] = Place(frozenset(c for c in cells if c[1] <= d / 2), "the bottom half")
+        out["front"] = out["top"] = Place(frozenset(c for c in cells if c[1] > d / 2), "the top half")
+        out["back"] = out["bottom"] = Place(frozenset(c for c in cells if c[1] <= d / 2), "the bottom half")
     return out
 
 

@@ -585,7 +585,8 @@ class Actions:
 
 
 _THING_KINDS: frozenset[str] = frozenset()  # kinds of things: set from the lexicon
-_NOUN_KINDS = frozenset({"region", "cell", "board", "group", "thing", "robot", "speaker", "here"})
+_NOUN_KINDS = frozenset({"region", "cell", "board", "group", "thing", "robot", "speaker", "here", "name",
+                         "defined"})
 
 
 def _is_separator(conj: Lex) -> bool:
@@ -594,6 +595,11 @@ def _is_separator(conj: Lex) -> bool:
 
 def _noun_entity(n: Lex) -> Entity:
     noun: Noun = n.value
+    if noun.kind == "name":
+        return Entity("name", noun.noun, det="the", name=noun.noun, word=n.text)
+    if noun.kind == "robot" and n.text not in ("you", "yourself"):
+        # The paper prints "align the claw to the ball" as align(, claw, ...)
+        return Entity("robot", n.text, word=n.text)
     return Entity(noun.kind, noun.noun, plural=n.sense.plural, word=n.text)
 
 
