@@ -14,6 +14,7 @@
 #     create  take an item out of the bag and put it at the goal
 #     align   the robot lines up with the goal
 #     collect pick up every object named, in a short route
+#     build   stack things into a kind the user defined ("a steeple")
 #
 # verbs: the words people use, each reducing to atomic verbs (Table 1).
 #   words:    base forms; "pick up" is the verb "pick" with the particle "up",
@@ -41,6 +42,7 @@ atomic:
   align: {action: align}
   go: {action: travel}
   collect: {action: collect}
+  build: {action: build}
 
 verbs:
   # --- the paper's Table 1
@@ -48,8 +50,8 @@ verbs:
   move: {words: [move, shift, slide, push, transfer, relocate, displace, "move over"], base: [move],
          frame: [object goal, goal, object], forms: [moved, moving]}
   close: {words: [close, shut], base: [close], frame: [none, object]}
-  rotate: {words: [rotate, turn, spin, "turn around", "spin around"], base: [rotate], frame: [goal, none],
-           forms: [turned]}
+  rotate: {words: [rotate, turn, spin, "turn around", "spin around", "rotate around"], base: [rotate],
+           frame: [goal, none], forms: [turned]}
   appear: {words: [appear], base: [appear], frame: [goal]}
   go: {words: [go, walk, travel, drive, head, fly, proceed, come, roll, "go back", "come back"], base: [go],
        frame: [goal], forms: [went, gone, came]}
@@ -84,3 +86,5 @@ verbs:
          frame: [object, goal]}
   align: {words: [align, "line up"], base: [align], frame: [object goal, goal]}
   make appear: {words: ["make appear"], base: [appear], frame: [object goal]}
+  build: {words: [build, construct, assemble, "put together", erect], base: [build], frame: [object goal, object],
+          forms: [built]}

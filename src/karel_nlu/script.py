@@ -4,6 +4,7 @@
   world: ../worlds/demo.yaml        (optional, relative to the file)
   put the diamond on the blue tower
   expect: the diamond is on the blue tower
+  expect reply: diamond          (Karel's last reply contains these words)
 
 As a script (the default), the run stops at the first line that fails,
 reporting FILE:LINE: reason, and an ambiguous line fails with its
@@ -71,7 +72,7 @@ def expect(session: Session, claim: str) -> Response:
     """Check an `expect:` line against the world; it never changes the world."""
     from karel_nlu.ptr.interpret import execute
 
-    out = execute(claim, session.world, session.memory, ask=False)
+    out = execute(claim, session.world, session.memory, ask=False, lex=session.lex, dialogue=session.dialogue)
     if out.status == "answer" and out.answer is not None:
         held = out.answer.kind in ("yes",) or (out.answer.kind not in ("no",) and out.answer.value not in (0, [], None))
         return Response("done" if held else "error", out.message, out)
@@ -83,10 +84,17 @@ def run(path: str, world: World, *, dialogue: bool = False, jsonl: bool = False,
     lines, _ = read_script(path)
     session = Session(world, ask=True)
     expect_failures = 0
+    last = ""
     for line in lines:
-        is_expect = line.text.lower().startswith("expect:")
+        lower = line.text.lower()
+        is_expect = lower.startswith("expect:") or lower.startswith("expect reply:")
         try:
-            if is_expect:
+            if lower.startswith("expect reply:"):
+                want = line.text.split(":", 1)[1].strip()
+                ok = " ".join(want.lower().split()) in " ".join(last.lower().split())
+                r = Response("done" if ok else "error", f"the reply was: {last}" if ok else
+                             f"expected a reply containing '{want}', but the reply was: {last}")
+            elif is_expect:
                 r = expect(session, line.text.split(":", 1)[1].strip())
                 if r.status != "done":
                     r = Response("error", f"expectation failed: {line.text.split(':', 1)[1].strip()} ({r.message})",
@@ -98,6 +106,8 @@ def run(path: str, world: World, *, dialogue: bool = False, jsonl: bool = False,
         if not dialogue and r.status == "clarify":
             session.pending = None
             r = Response("error", f"ambiguous: {r.message}", r.outcome)
+        if not is_expect:
+            last = r.message
         if jsonl:
             print(json.dumps(_record(line, r, session.world)), file=out)
         elif not dialogue:

@@ -128,6 +128,9 @@ def _try(reading: Reading, world: World, memory: Memory, lex: Lexicon, ask: bool
         mentions = list(dict.fromkeys(intent.mentions + [m for s in plan.steps for m in s.moved]))
         moved_last = [m for s in plan.steps for m in s.moved]
         w = plan.world
+        # Landmarks are remembered too ("put it on the cyan block. now pick it
+        # up": which one?), the object last, so that "it" is the object.
+        mem = mem.mention([m for m in ctx.mentioned if m in w.things and m not in intent.mentions])
         mem = mem.mention([m for m in intent.mentions if m in w.things], intent.kind)
         if moved_last and moved_last[-1] in w.things:
             mem = mem.mention([moved_last[-1]])
@@ -350,6 +353,7 @@ def narrate(steps) -> str:
     """
     merged: list[tuple[str, str | None]] = []
     i = 0
+    steps = list(steps)
     while i < len(steps):
         a = steps[i]
         b = steps[i + 1] if i + 1 < len(steps) else None
@@ -359,7 +363,14 @@ def narrate(steps) -> str:
             merged.append((f"moved {a.text.split(' ', 1)[1]} to {where.replace('at ', '', 1)}", a.reason))
             i += 2
             continue
-        merged.append((a.text, a.reason))
+        text = a.text
+        prev = steps[i - 1] if i > 0 else None
+        if (prev is not None and a.kind == "place" and prev.kind == "take" and prev.moved == a.moved
+                and prev.reason == a.reason and not a.reason):
+            name = prev.text.split(" ", 1)[1]
+            if text.startswith(f"put {name} "):
+                text = "put it " + text[len(f"put {name} "):]  # "took the red block and put it on ..."
+        merged.append((text, a.reason))
         i += 1
     sentences: list[str] = []
     plain: list[str] = []

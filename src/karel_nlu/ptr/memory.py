@@ -17,7 +17,7 @@ class Memory:
     mentioned: tuple[str, ...] = field(default=())  # in order, most recent last
 
     def mention(self, ids: tuple[str, ...] | list[str], kind: str | None = None) -> "Memory":
-        ids = tuple(ids)
+        ids = tuple(dict.fromkeys(ids))
         if not ids:
             return self
         it = ids[-1] if len(ids) == 1 else self.it

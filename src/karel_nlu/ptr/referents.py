@@ -200,16 +200,28 @@ def _pool(e: Entity, kind: str, ctx: Context) -> list[Referent]:
 
 
 def _pronoun(e: Entity, ctx: Context) -> list[Referent]:
+    """"it", "that", "them" from the discourse memory: the last thing
+    mentioned or acted on; failing that, the thing held. Across turns, when
+    something else was just as near at hand, it is a guess, and Karel says so."""
     m = ctx.memory
     world = ctx.world
     if e.pronoun == "them":
-        ids = [t for t in m.them if t in world.things]
-        return ids
-    if m.it and m.it in world.things:
-        return [m.it]
-    if world.robot.holding:
-        return [world.robot.holding]
-    return []
+        return [t for t in m.them if t in world.things]
+    it = m.it if m.it in world.things else world.robot.holding
+    if it is None:
+        return []
+    if it not in ctx.mentioned:
+        others = {t for t in m.mentioned[-3:] if t in world.things and t != it}
+        held = world.robot.holding
+        if held is not None and held != it:
+            others.add(held)
+        if others:
+            from karel_nlu.ptr.describe import describe
+
+            note = f"By '{e.word or e.pronoun}', I assume you mean {describe(world, it)}."
+            if note not in ctx.guesses:
+                ctx.guesses.append(note)
+    return [it]
 
 
 def _conj(e: Entity, ctx: Context) -> list[Referent]:

@@ -442,11 +442,49 @@ def _collect(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
     return _take(Predicate("lift", object=obj, base=("lift",)), obj, ctx)
 
 
+def _build(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
+    """Build a kind the user defined: its parts, bottom to top, on one spot."""
+    world = ctx.world
+    kinds = ctx.dialogue.kinds if ctx.dialogue is not None else {}
+    if obj is None or obj.kind != "defined" or obj.noun not in kinds:
+        what = obj.text() if obj is not None else "that"
+        raise Impossible(f"I don't know how to build {what}: tell me what it is made of first, "
+                         f"like 'a steeple is a stack of two green blocks and a pyramid'.")
+    if obj.relations:
+        raise Impossible(f"A {obj.noun} to be built is not anywhere yet: say where to build it.")
+    parts = kinds[obj.noun]
+    used: set[str] = set()
+    chosen = []
+    for part in parts:
+        fits = [t for t, th in world.things.items() if th.type == part.kind and t not in used
+                and (part.color is None or th.color == part.color) and physics.pick_problem(th) is None]
+        if not fits:
+            desc = f"{part.color + ' ' if part.color else ''}{part.kind}"
+            raise Impossible(f"I can't build a {obj.noun}: I have no {desc} left for it.")
+        fits.sort(key=lambda t: (world.above(t) is not None, spatial.distance(world, t, ROBOT), t))
+        chosen.append(fits[0])
+        used.add(fits[0])
+    if p.goal is not None:
+        places = targets(p.goal, None, ctx)
+    else:
+        r = world.robot.cell
+        free = [c for c in world.cells() if not world.stack(c) and not world.is_wall(c)]
+        free.sort(key=lambda c: (abs(c[0] - r[0]) + abs(c[1] - r[1]), c))
+        places = [Target(c, spatial.surface(world, c), spatial.surface(world, c)) for c in free[:1]]
+    if not places:
+        raise Impossible(f"I see no free place to build a {obj.noun}.")
+    base = places[0]
+    conj = tuple(Placed(t, Target(base.cell, base.reference, base.exact)) for t in chosen)
+    intent = Intent(Goal((conj,)), "build")
+    intent.mentions.extend(chosen)
+    return intent
+
+
 def _fragment(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
     raise Incomplete(f"What should I do with {obj.text() if obj else 'that'}?")
 
 
-_SCHEMAS = {"fragment": _fragment, "take": _take, "keep": _keep, "place": _place, "drop": _drop, "travel": _travel, "turn": _turn,
+_SCHEMAS = {"fragment": _fragment, "build": _build, "take": _take, "keep": _keep, "place": _place, "drop": _drop, "travel": _travel, "turn": _turn,
             "release": _release, "grasp": _grasp, "create": _create, "align": _align, "collect": _collect}
 
 _ = Group

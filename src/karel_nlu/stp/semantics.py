@@ -740,6 +740,8 @@ class QueryActions:
 
     @staticmethod
     def q_yn_have(aux, np: Entity, have, obj: Entity):
+        if np.kind == "speaker":
+            return _q("own", "own", obj, subject=np)  # "do I own the box?": ownership, not the world
         return _q("yes-no", "have", obj, subject=np)
 
     @staticmethod
