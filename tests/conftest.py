@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from pathlib import Path
 
 import pytest
 
@@ -26,3 +27,21 @@ def _check_file_error(load: Callable[[], object], path: str, line: int | None,
 def file_error() -> Callable[..., FileError]:
     """`file_error(load, path, line, problem)`: see `_check_file_error`."""
     return _check_file_error
+
+
+@pytest.fixture(autouse=True)
+def _private_karel_home(tmp_path, monkeypatch):
+    """Every test gets its own KAREL_HOME: taught words and REPL history
+    never touch the real user's files, nor leak from one test to another."""
+    monkeypatch.setenv("KAREL_HOME", str(tmp_path / "karel-home"))
+
+
+REPO = Path(__file__).resolve().parent.parent
+SHARED = REPO.parent / "shared"
+
+
+def world(name: str):
+    """One of the example worlds, by file name."""
+    from karel_nlu.world.formats import load_world
+
+    return load_world(REPO / "worlds" / name)

@@ -41,7 +41,7 @@ EXPECTED = {
     "to-beside": "move(, ball, to(, , beside(, , the box)))",
     "to-the-right-of": "move(, ball, to(, , right(, , the box)))",
     "lift": "lift(, ball, )",
-    "align": "align(, robot, to(, , the ball))",
+    "align": "align(, claw, to(, , the ball))",  # as the paper prints it
     # particles, polite and discourse words
     "pick-up": "lift(, red block, )",
     "pick-block-up": "lift(, red block, )",

@@ -80,7 +80,8 @@ def expect(session: Session, claim: str) -> Response:
 
 
 def run(path: str, world: World, *, dialogue: bool = False, jsonl: bool = False,
-        out: TextIO = sys.stdout) -> tuple[int, World]:
+        out: TextIO | None = None) -> tuple[int, World]:
+    out = out or sys.stdout
     lines, _ = read_script(path)
     session = Session(world, ask=True)
     expect_failures = 0

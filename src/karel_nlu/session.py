@@ -380,8 +380,9 @@ def _outside(out: Outcome) -> bool:
     conv = out.conversion
     lex = lexicon()
     world_cats = {"N", "COLOR", "P", "DIR", "NUM"}
+    people = {"speaker", "robot", "thing"}
     for w in (conv.words if conv else ()):
-        if any(s.cat in world_cats for s in lex.lookup(w)):
+        if any(s.cat in world_cats and not (s.cat == "N" and s.value.kind in people) for s in lex.lookup(w)):
             return False
     return True
 

@@ -119,7 +119,7 @@ def _where(p: Predicate, ctx: Context) -> Answer:
 
 def _matching(e: Entity, ctx: Context) -> list:
     try:
-        return candidates(e.with_(det="a"), ctx)
+        return candidates(e if e.det == "all" else e.with_(det="a"), ctx)
     except GroundingError:
         return []
 
@@ -137,7 +137,8 @@ def _what(p: Predicate, ctx: Context) -> Answer:
         for lm in r.landmarks:
             if isinstance(lm, Entity):
                 ground(lm, ctx)  # raises when it matches nothing or is ambiguous
-    found = [x for x in _matching(_with_relation(Entity("thing", ""), p.goal), ctx) if isinstance(x, str)]
+    everything = Entity("thing", "", det="all", plural=True)
+    found = [x for x in _matching(_with_relation(everything, p.goal), ctx) if isinstance(x, str)]
     if not found:
         return Answer("things", [], "Nothing.", [])
     return Answer("things", found, _cap(_list(world, found)) + ".", found)
@@ -252,8 +253,9 @@ def _which(p: Predicate, ctx: Context) -> Answer:
         return Answer("things", [], "None.", [])
     out = []
     for x in found:
-        words = distinguish(world, [x]) if len(found) == 1 else distinguish(world, found)[found.index(x)]
-        words = words if isinstance(words, str) else words[0]
+        # the words that pick it out in the whole world, as SHRDLU answered:
+        # "the large green one, which supports the red pyramid"
+        words = describe(world, x)
         above = world.above(x)
         if above:
             words += f", which supports {describe(world, above)}"

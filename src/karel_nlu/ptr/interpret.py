@@ -131,7 +131,7 @@ def _try(reading: Reading, world: World, memory: Memory, lex: Lexicon, ask: bool
         # Landmarks are remembered too ("put it on the cyan block. now pick it
         # up": which one?), the object last, so that "it" is the object.
         mem = mem.mention([m for m in ctx.mentioned if m in w.things and m not in intent.mentions])
-        mem = mem.mention([m for m in intent.mentions if m in w.things], intent.kind)
+        mem = mem.mention([m for m in intent.mentions if m in w.things], intent.kind, intent.colors)
         if moved_last and moved_last[-1] in w.things:
             mem = mem.mention([moved_last[-1]])
         for tid in mentions:

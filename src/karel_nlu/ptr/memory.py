@@ -14,16 +14,19 @@ class Memory:
     it: str | None = None  # the last single thing mentioned or acted on
     them: tuple[str, ...] = ()  # the last group of things mentioned
     kind: str | None = None  # the last kind of thing named ("the yellow one")
+    colors: tuple[str, ...] = ()  # and its colours ("the small red block ... the large one")
     mentioned: tuple[str, ...] = field(default=())  # in order, most recent last
 
-    def mention(self, ids: tuple[str, ...] | list[str], kind: str | None = None) -> "Memory":
+    def mention(self, ids: tuple[str, ...] | list[str], kind: str | None = None,
+                colors: tuple[str, ...] | None = None) -> "Memory":
         ids = tuple(dict.fromkeys(ids))
         if not ids:
             return self
         it = ids[-1] if len(ids) == 1 else self.it
         them = ids if len(ids) > 1 else self.them
         mentioned = tuple(m for m in self.mentioned if m not in ids) + ids
-        return replace(self, it=it, them=them, kind=kind or self.kind, mentioned=mentioned[-20:])
+        return replace(self, it=it, them=them, kind=kind or self.kind,
+                       colors=self.colors if colors is None else colors, mentioned=mentioned[-20:])
 
     def forget(self, tid: str) -> "Memory":
         """A thing that is gone (a diamond back in the bag) cannot be 'it'."""

@@ -138,7 +138,10 @@ def candidates(e: Entity, ctx: Context) -> list[Referent]:
         return _pronoun(e, ctx)
     kind = kind_of(world, e)
     if e.pronoun == "one" and kind == "thing" and ctx.memory.kind:
+        # "the large one" after "the small red block": a large red block
         kind = ctx.memory.kind
+        if not e.colors and e.size and ctx.memory.colors:
+            e = e.with_(colors=ctx.memory.colors)
     if kind == "robot":
         return [ROBOT]
     if kind == "speaker":

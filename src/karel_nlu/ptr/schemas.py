@@ -40,6 +40,7 @@ class Intent:
     mover: str | None = None  # the thing to be moved, if one
     mentions: list[str] = field(default_factory=list)
     kind: str | None = None  # the kind of thing named last
+    colors: tuple[str, ...] | None = None  # and its colours
     nothing_to_do: str | None = None  # "I am already holding the red block."
 
 
@@ -98,6 +99,7 @@ def _remember(intent: Intent, g: Grounding | None, e: Entity | None) -> Intent:
         intent.mentions.extend(r for r in g.options if isinstance(r, str))
     if e is not None and e.kind not in ("thing", "robot", "region", "cell", "board", "group", "conj"):
         intent.kind = e.kind
+        intent.colors = e.colors
     return intent
 
 
@@ -162,6 +164,8 @@ def _to_entity(e: Entity, mover: str | None, ctx: Context, travel: bool) -> list
         elif not travel and _supports(world, lm, mover):
             # "place it to the blue block": onto it, where it can hold things
             out.extend(spatial.places(world, "on", lm, mover))
+        elif travel and world.view is View.TOP:
+            out.extend(spatial.places(world, "at", lm, mover))  # Karel stands where the thing is
         else:
             out.extend(spatial.places(world, "next to", lm, mover))
     return out

@@ -161,17 +161,22 @@ def resolve_one(preds: tuple[Predicate, ...]) -> tuple[Predicate, ...]:
     """'one' takes the kind of the last thing named before it ("put the red
     brick on the yellow one"); within a sentence that is grammar's business.
     Across sentences the PTR's discourse memory does it."""
-    last: list[str] = []
+    last: list[Entity] = []
 
     def fix(e: Entity | None) -> Entity | None:
         if e is None:
             return None
         # The head noun comes before the nouns of its modifiers, in the
         # sentence as here: "the red pyramid on the red brick ... the yellow one".
+        # "One" keeps the colours when only the size is new: "the small red
+        # block ... the large one" is a large red block.
         if e.pronoun == "one" and e.kind == "thing" and last:
-            e = replace(e, kind=last[-1], noun=last[-1])
-        elif e.kind not in ("thing", "robot", "speaker", "conj", "cell", "region", "board", "group", "here"):
-            last.append(e.kind)
+            prev = last[-1]
+            colors = prev.colors if (not e.colors and e.size) else e.colors
+            e = replace(e, kind=prev.kind, noun=prev.noun or prev.kind, colors=colors)
+        elif e.kind not in ("thing", "robot", "speaker", "conj", "cell", "region", "board", "group", "here",
+                            "name", "defined"):
+            last.append(e)
         rels = tuple(replace(r, landmarks=tuple(fix_any(x) for x in r.landmarks)) for r in e.relations)
         return replace(e, relations=rels)
 
