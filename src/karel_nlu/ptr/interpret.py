@@ -299,7 +299,10 @@ def _reading_trace(reading: Reading, lex: Lexicon) -> list[TraceEvent]:
     for s in reading.skipped:
         out.append(TraceEvent("stp", f"I left out the word '{s}' to make sense of the sentence.", {"skipped": s}))
     for p in reading.predicates:
-        if p.is_atomic:
+        if p.question:
+            kind = "a statement to check" if p.question == "claim" else f"a question ({p.question})"
+            out.append(TraceEvent("stp", f"This is {kind}."))
+        elif p.is_atomic:
             out.append(TraceEvent("stp", f"{p.verb} is an atomic verb"))
         else:
             out.append(TraceEvent("stp", f"{p.word or p.verb} is not atomic: {' + '.join(p.base)}"))
