@@ -129,6 +129,7 @@ polite: ["can you", "could you", "would you", "will you", "can you please", "cou
 fillers: [just, exactly, carefully, slowly, gently, quickly, directly, immediately, simply, precisely, currently,
           initially, "right now", "for me", "as well", also, again, "once more", still, already, actually,
           only, "if you can", "if possible", "thank you", thanks, please, kindly, safely, completely, fully,
-          "at once", um, uh, er, hmm, almost, roughly, approximately, nearly]
+          "at once", um, uh, er, hmm, almost, roughly, approximately, nearly, pls, plz, asap,
+          "as soon as possible"]
 conjunctions: [and, then, "and then", "after that", afterwards, next, ",", ";", ".", "and also", "followed by",
                "and now", now, "and finally", finally, "after which", ", then", ", and", ". then", "and next"]
