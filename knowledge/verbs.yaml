@@ -40,7 +40,6 @@ atomic:
   put: {action: place}
   drop: {action: drop}
   align: {action: align}
-  go: {action: travel}
   collect: {action: collect}
   build: {action: build}
 
@@ -53,9 +52,11 @@ verbs:
   rotate: {words: [rotate, turn, spin, "turn around", "spin around", "rotate around"], base: [rotate],
            frame: [goal, none], forms: [turned]}
   appear: {words: [appear], base: [appear], frame: [goal]}
-  go: {words: [go, walk, travel, drive, head, fly, proceed, come, roll, "go back", "come back"], base: [go],
+  go: {words: [go, walk, travel, drive, head, fly, proceed, come, roll], base: [move],
        frame: [goal], forms: [went, gone, came]}
-  step: {words: [step], base: [go], frame: [goal, none]}
+  step: {words: [step], base: [move], frame: [goal, none]}
+  go back: {words: ["go back", "come back", "step back", "move back", "back up"], base: [move],
+            frame: [none, goal, object], goal: back}
   open: {words: [open], base: [open], frame: [none, object]}
   carry: {words: [carry], base: [lift, hold], frame: [object goal, object], forms: [carried]}
   hold: {words: [hold, keep, "hold on to", "keep hold of"], base: [hold], frame: [object, object goal],

@@ -33,8 +33,8 @@ ordinals:
   10: [tenth, 10th]
   -1: [last, final]
 sizes:
-  small: [small, little, tiny, smaller, smallest]
-  large: [large, big, huge, larger, bigger, largest, biggest, giant]
+  small: [small, little, tiny, smaller]
+  large: [large, big, huge, larger, bigger, giant]
   medium: [medium, "medium sized", "medium-sized"]
 
 # Superlatives pick one thing out of those matching the rest of a

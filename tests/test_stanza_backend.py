@@ -55,11 +55,11 @@ EXPECTED = {
     "one-step-forward": "move(, red block, front(, , , 1 step))",
     "turn-left": "rotate(, , left(, , ))",
     "to-the-left": "move(, ball, to(, , left(, , )))",
-    "go-to-table": "go(, , to(, , the table))",
+    "go-to-table": "move(, , to(, , the table))",
     "next-to-advmod": "put(, 2 diamonds, next to(, , the table))",
     "next-to-fixed": "put(, ball, next to(, , the box))",
     "middle-of": "put(, ball, centre(, , the board))",
-    "between": "put(, it, between(, , all ands member the box and the tower))",
+    "between": "put(, it, between(, , the box and the tower))",
     "cell": "drop(, diamond, at(, , (5, 2)))",
     # sequences
     "sequence": "lift(, ball, ); put(, it, in(, , the box))",
@@ -74,7 +74,7 @@ EXPECTED = {
     "yellow-one": "put(, red block, on(, , the yellow one))",
     "collect-all": "collect(, diamonds, )",
     "all-of-them": "lift(, them, )",
-    "two-objects": "lift(, ands member the ball and the box, )",
+    "two-objects": "lift(, the ball and the box, )",
     # the same instructions in other UD shapes (shapes.conllu)
     "on-top-of-fixed": "put(, green pyramid, on(, , the red block))",
     "put-down-advmod": "put(, ball, down(, , ))",

@@ -147,14 +147,8 @@ GROUPS: list[list[str]] = [
 
 # Paraphrases the product does not yet read as their group's canonical form.
 XFAIL = {
-    "bring me the ball": "no rule for a verb with two objects (V NP NP): 'me' is skipped and "
-                         "the goal becomes the default to(, , robot), not to(, , speaker)",
-    "give me the ball": "no rule for a verb with two objects (V NP NP): 'me' is skipped and "
-                        "the goal becomes the default to(, , robot), not to(, , speaker)",
     "align the claw with the ball": "'with' alone is no relation word: ungrammatical after "
                                     "'align the claw'; should be align(, claw, to(, , the ball))",
-    "pick up the ball that is red": "a relative clause with an adjective (REL COP COLOR) has no "
-                                    "rule: ungrammatical after 'pick up the ball'",
 }
 
 

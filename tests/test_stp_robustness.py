@@ -51,17 +51,10 @@ MISSPELT = [
     ("pick up the red blck and put it on the grean one",
      "lift(, red block, ); put(, it, on(, , the green one))",
      [("blck", "block"), ("grean", "green")]),
-    xfail("move the ball to the lfet of the box", "move(, ball, to(, , left(, , the box)))",
-          [("lfet", "left")],
-          reason="a correction inside a phrase is reported as the whole phrase: "
-                 "('lfet', 'to the left of'), so the person reads \"I read 'lfet' as "
-                 "'to the left of'\""),
-    xfail("put the ball on tpo of the box", "put(, ball, on(, , the box))", [("tpo", "top")],
-          reason="reported as ('tpo', 'on top of'), the phrase, not the word"),
-    xfail("put the ball on top fo the box", "put(, ball, on(, , the box))", [("fo", "of")],
-          reason="'fo' -> 'of' is a swap of the first two letters, which the speller "
-                 "tries only for words of 3 letters or more: the first reading skips "
-                 "'top' and 'fo' instead of correcting 'fo'"),
+    ("move the ball to the lfet of the box", "move(, ball, to(, , left(, , the box)))",
+          [("lfet", "left")]),
+    ("put the ball on tpo of the box", "put(, ball, on(, , the box))", [("tpo", "top")]),
+    ("put the ball on top fo the box", "put(, ball, on(, , the box))", [("fo", "of")]),
 ]
 
 
@@ -137,8 +130,7 @@ def test_fillers_are_ignored(sentence: str, ignored: list[str]) -> None:
 
 @pytest.mark.parametrize("text", [
     "please thanks",
-    xfail("please, thanks", reason="the comma is left after the fillers are dropped, and the "
-          "error is 'ungrammatical': \"I could not make sense of ',' as an instruction\""),
+    ("please, thanks"),
 ])
 def test_only_fillers_is_no_instruction(text: str) -> None:
     conv = convert(text)
@@ -156,13 +148,8 @@ def test_only_fillers_is_no_instruction(text: str) -> None:
     ("pick up the dog", "dog"),
     ("put the ball on the chair", "chair"),
     ("move the ball to the left of the mouse", "mouse"),
-    xfail("pick up the car", "car",
-          reason="'car' has a spelling candidate ('can') that fits nowhere; the error is "
-                 "then 'ungrammatical' (\"I could not make sense of ...\") instead of the "
-                 "unknown word"),
-    xfail("pick up the tree", "tree",
-          reason="'tree' has a spelling candidate ('three') that fits nowhere; the error is "
-                 "then 'ungrammatical' instead of the unknown word"),
+    ("pick up the car", "car"),
+    ("pick up the tree", "tree"),
 ])
 def test_an_unknown_word_is_reported(sentence: str, word: str) -> None:
     conv = convert(sentence)

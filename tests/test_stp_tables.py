@@ -39,16 +39,15 @@ def xfail(*values, reason: str):
 
 
 # ----- Table 1: verbs ----------------------------------------------------------------
-# (word, the atomic verbs it reduces to, a sentence using it). The paper's
-# Table 1 has "go -> move"; this knowledge base makes go an atomic verb of
-# its own (action: travel, the robot moves itself), so go reduces to go.
+# (word, the atomic verbs it reduces to, a sentence using it), as the
+# paper's Table 1 has them: go reduces to move.
 TABLE_1 = [
     ("position", ("position",), "position the ball on the box"),
     ("move", ("move",), "move the ball to the box"),
     ("close", ("close",), "close the gripper"),
     ("rotate", ("rotate",), "rotate left"),
     ("appear", ("appear",), "make a diamond appear on the box"),
-    ("go", ("go",), "go to the box"),
+    ("go", ("move",), "go to the box"),
     ("open", ("open",), "open the gripper"),
     ("carry", ("lift", "hold"), "carry the ball to the box"),
     ("hold", ("hold",), "hold the ball"),
@@ -88,12 +87,11 @@ def test_table_1_in_the_trace(sentence: str, line: str, capsys) -> None:
     assert line in capsys.readouterr().out.splitlines()
 
 
-def test_go_and_move_are_different_atomic_verbs() -> None:
-    """The paper reduces go to move; here go is the robot travelling and
-    move places an object. Kept as a test so a change is a decision."""
+def test_go_is_move_of_the_robot_itself() -> None:
+    """Table 1 reduces go to move: with no object, a move is the robot's own."""
     lex = lexicon()
-    assert lex.atomic["go"] == "travel"
-    assert lex.atomic["move"] == "place"
+    assert "go" not in lex.atomic and lex.atomic["move"] == "place"
+    assert only("go to the box") == only("move to the box")
 
 
 # ----- Table 2: spatial words --------------------------------------------------------
@@ -184,9 +182,7 @@ PRINTED = [
     ("pick up the last block", "lift(, last block, )"),
     ("pick up the leftmost pyramid", "lift(, leftmost pyramid, )"),
     ("pick up the rightmost blue pyramid", "lift(, rightmost blue pyramid, )"),
-    xfail("pick up the biggest block", "lift(, biggest block, )",
-          reason="'biggest' is both a size (large) and a superlative in knowledge/words.yaml; "
-                 "the two readings tie and the first is 'large block', losing 'the biggest'"),
+    ("pick up the biggest block", "lift(, biggest block, )"),
     ("pick up two diamonds", "lift(, 2 diamonds, )"),
     ("pick up the two red blocks", "lift(, 2 red blocks, )"),
     ("pick up the other block", "lift(, other block, )"),
@@ -194,22 +190,19 @@ PRINTED = [
     ("pick up the block that is on the box", "lift(, block on the box, )"),
     ("pick up the pyramid sitting on the red cube", "lift(, pyramid on the red block, )"),
     ("pick up the block that you are holding", "lift(, block that I am holding, )"),
-    xfail("drop the one you are holding", "drop(, one that I am holding, )",
-          reason="Entity.text prints a bare pronoun before looking at `held`: the reading is "
-                 "right (held=True) but prints as drop(, one, )"),
+    ("drop the one you are holding", "drop(, one that I am holding, )"),
     # measures
     ("move the ball two squares to the left", "move(, ball, to(, , left(, , , 2 squares)))"),
-    ("go two squares to the left", "go(, , to(, , left(, , , 2 squares)))"),
-    ("go forward three steps", "go(, , front(, , , 3 steps))"),
+    ("go two squares to the left", "move(, , to(, , left(, , , 2 squares)))"),
+    ("go forward three steps", "move(, , front(, , , 3 steps))"),
     ("move the ball forward three squares", "move(, ball, front(, , , 3 squares))"),
     ("put the ball two squares to the left of the box",
      "put(, ball, to(, , left(, , the box, 2 squares)))"),
     # places
-    ("go to (3, 4)", "go(, , to(, , (3, 4)))"),
-    ("go to the top left corner", "go(, , to(, , the top left corner))"),
-    xfail("put the ball between the box and the tower",
-          "put(, ball, between(, , the box and the tower))",
-          reason="the pair of landmarks prints as 'all ands member the box and the tower'"),
+    ("go to (3, 4)", "move(, , to(, , (3, 4)))"),
+    ("go to the top left corner", "move(, , to(, , the top left corner))"),
+    ("put the ball between the box and the tower",
+          "put(, ball, between(, , the box and the tower))"),
     # sequences
     ("pick up the ball and put it in the box", "lift(, ball, ); put(, it, in(, , the box))"),
     ("pick up the ball then put it in the box", "lift(, ball, ); put(, it, in(, , the box))"),

@@ -140,13 +140,10 @@ class Session:
     def _teach_synonym(self, word: str, known: str) -> Response:
         if word == known:
             return Response("error", "A word that means itself teaches me nothing.")
-        try:
-            dlg.add_synonym(self.lex if self.lex is not self.dialogue.taught.lexicon() else
-                            self.dialogue.taught.lexicon(), word, known)
-        except KarelError as exc:
-            return Response("error", exc.message)
+        if not self.lex.lookup(known):
+            return Response("error", f"I don't know '{known}' either, so I can't learn '{word}' from it.")
         self.dialogue.taught.synonyms[word] = known
-        self._relearn()
+        self._relearn()  # a new lexicon: the built-in one is never changed
         return Response("done", f"I understand: '{word}' means '{known}'.")
 
     def _teach_name(self, description: str, name: str) -> Response:

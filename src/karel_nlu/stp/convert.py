@@ -10,6 +10,7 @@ cheapest readings win; ties stay, for the world to decide.
 from __future__ import annotations
 
 import itertools
+import weakref
 from dataclasses import dataclass, field, replace
 
 from karel_nlu.errors import KarelError
@@ -57,15 +58,15 @@ class Conversion:
         return best.corrections if best else ()
 
 
-_ACTIONS: dict[int, dict] = {}
+_ACTIONS: "weakref.WeakKeyDictionary[Lexicon, dict]" = weakref.WeakKeyDictionary()
 
 
 def _actions(lex: Lexicon) -> dict:
     """The semantic actions bound to a lexicon, built once per lexicon."""
-    key = id(lex)
-    if key not in _ACTIONS:
-        _ACTIONS[key] = Actions(lex).table()
-    return _ACTIONS[key]
+    table = _ACTIONS.get(lex)
+    if table is None:
+        table = _ACTIONS[lex] = Actions(lex).table()
+    return table
 
 
 def _parse(lat: Lattice, lex: Lexicon) -> list[Alt]:
@@ -107,15 +108,28 @@ def convert(text: str, lex: Lexicon | None = None) -> Conversion:
         return Conversion(text, shown, ignored=lat.ignored,
                           error=InputError("There is no instruction there, only words I ignore "
                                            f"({', '.join(lat.ignored)})."))
+    if all(_punctuation(w.text, lex) for w in lat.words):
+        return Conversion(text, shown, ignored=lat.ignored,
+                          error=InputError("There is no instruction there, only words I ignore"
+                                           + (f" ({', '.join(lat.ignored)})." if lat.ignored else ".")))
     readings = _readings(_parse(lat, lex), (), 0)
     skips = 0
     while not readings and skips < MAX_SKIPS and len(lat.words) > 2:
         skips += 1
         readings = _skipping(lat.words, skips, lex)
     if not readings:
+        if lat.corrections:
+            # The near words did not fit anywhere: the word is unknown, not misspelt.
+            typed = lat.corrections[0][0]
+            near = [c for t, c in lat.corrections if t == typed]
+            return Conversion(text, shown, ignored=lat.ignored, error=UnknownWord(typed, near, True))
         return Conversion(text, shown, ignored=lat.ignored, error=_why_not(lat, lex))
     readings = _dedupe(readings)[:MAX_READINGS]
     return Conversion(text, shown, tuple(readings), lat.ignored)
+
+
+def _punctuation(word: str, lex: Lexicon) -> bool:
+    return all(not ch.isalnum() for ch in word) and word != "#num"
 
 
 def _skipping(kept: tuple[Word, ...], n: int, lex: Lexicon) -> list[Reading]:

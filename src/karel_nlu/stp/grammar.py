@@ -89,6 +89,7 @@ VP -> V PRT OBJ GOAL            : vp_prt_obj_goal
 VP -> V OBJ PRT GOAL            : vp_obj_prt_goal
 VP -> V PRT GOAL                : vp_prt_goal
 VP -> V OBJ GOAL GOAL           : vp_obj_goal_goal 1
+VP -> V NP OBJ                  : vp_dative
 
 # --- objects
 OBJ -> NP                       : first
@@ -157,6 +158,7 @@ RC -> REL HOLD                  : rc_held
 RC -> HOLD                      : rc_held
 RC -> REL COP HOLD              : rc_held
 RC -> CONJ RC                   : rc_comma
+RC -> REL COP MODS              : rc_mods
 
 # --- destinations, directions and measures
 GOAL -> PP                      : first

@@ -180,7 +180,7 @@ class Forest:
             for e in lex:
                 v = self.leaf(e)
                 if v is not None:
-                    corr = ((e.typed, e.text),) if e.typed else ()
+                    corr = ((e.typed, e.read_as or e.text),) if e.typed else ()
                     out.append(Alt(e.cost, v, corr, lhs, (), (e.text,)))
         else:
             rule = self.rules[(lhs, tuple(s.symbol() for s in edge.rhs()))]

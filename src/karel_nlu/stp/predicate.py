@@ -97,7 +97,11 @@ class Entity:
 
     def text(self, det: bool = True) -> str:
         """The description in words, as the paper prints arguments."""
-        if self.pronoun and self.kind == "thing" and not (self.colors or self.size or self.relations):
+        if self.kind == "conj":
+            parts = [x.text() for r in self.relations for x in r.landmarks if isinstance(x, Entity)]
+            return " and ".join(parts)
+        if (self.pronoun and self.kind == "thing" and not (self.colors or self.size or self.relations)
+                and not self.held):
             return self.pronoun
         if self.cell is not None and self.kind == "cell" and not self.noun:
             return self.cell.text()

@@ -64,10 +64,10 @@ class Actions:
     def __init__(self, lex: Lexicon):
         global _THING_KINDS
         self.lex = lex
-        # Kinds of things, as the lexicon names them (the same for every lexicon
-        # built from one knowledge base, which is the only way lexicons are made).
-        _THING_KINDS = frozenset(s.value.kind for senses in lex.senses.values() for s in senses
-                                 if s.cat == "N" and s.value.kind not in _NOUN_KINDS)
+        if not _THING_KINDS:
+            from karel_nlu.knowledge import knowledge
+
+            _THING_KINDS = frozenset(knowledge().types)  # the kinds of things, from the knowledge base
 
     def table(self) -> dict[str, Any]:
         out = {name: getattr(QueryActions, name) for name in dir(QueryActions) if not name.startswith("_")}
@@ -207,6 +207,12 @@ class Actions:
         # "grab hold of", split; "get of" is not English, so only for verbs
         # the lexicon knows with "of" ("let go of" is one entry).
         return None
+
+    def vp_dative(self, v, who: Entity, obj):
+        """"bring me the ball", "give me the box": to the person named first."""
+        if who.kind not in ("speaker", "robot") or not isinstance(obj, Entity):
+            return None
+        return self._vp(v, obj, Predicate("to", goal=who, word="to"))
 
     def vp_obj_goal_goal(self, v, obj, goal, goal2):
         return self._vp(v, obj, goal, goal2=goal2)
@@ -456,6 +462,11 @@ class Actions:
             return None
         if isinstance(rel, Held):
             return np.with_(held=True)
+        if isinstance(rel, Mods):
+            if rel.superlative or rel.ordinal is not None:
+                return None
+            return _apply_mods(np, replace(rel, colors=np.colors + rel.colors, size=rel.size or np.size,
+                                           positions=np.positions + rel.positions))
         return np.with_(relations=np.relations + (rel,))
 
     # ----- modifiers -----------------------------------------------------------
@@ -508,6 +519,11 @@ class Actions:
     @staticmethod
     def rc_held(*parts):
         return Held()
+
+    @staticmethod
+    def rc_mods(rel, cop, mods: "Mods"):
+        """"the ball that is red": the adjectives after the noun."""
+        return mods
 
     # ----- goals -----------------------------------------------------------
     @staticmethod
@@ -606,9 +622,11 @@ def _noun_entity(n: Lex) -> Entity:
 def _apply_mods(e: Entity, m: Mods) -> Entity | None:
     if e.kind in ("robot", "speaker"):
         return None
-    return replace(e, colors=e.colors + m.colors, size=m.size or e.size, positions=e.positions + m.positions,
-                   superlative=m.superlative, ordinal=m.ordinal, single=m.single, other=m.other,
-                   clear=m.clear)
+    return replace(e, colors=tuple(dict.fromkeys(e.colors + m.colors)), size=m.size or e.size,
+                   positions=tuple(dict.fromkeys(e.positions + m.positions)),
+                   superlative=m.superlative or e.superlative,
+                   ordinal=m.ordinal if m.ordinal is not None else e.ordinal, single=m.single or e.single,
+                   other=m.other or e.other, clear=m.clear or e.clear)
 
 
 def _with_measure(p: Predicate, m: Measure) -> Predicate | None:

@@ -66,6 +66,7 @@ class Edge:
     text: str  # the lexicon entry
     cost: int = 0  # 1 for a spelling correction
     typed: str = ""  # what was typed, when it was corrected
+    read_as: str = ""  # the word it was read as (the entry may be a phrase through it)
 
 
 _CONTRACTIONS = {"'re": "are", "'m": "am", "n't": "not", "'ll": "will", "'ve": "have", "'d": "would",
@@ -185,8 +186,8 @@ class Speller:
             return []
         limit = 1 if len(word) < 6 else 2
         swapped = word[1] + word[0] + word[2:]
-        if len(word) > 2 and swapped in self.vocab:
-            return [swapped]  # "hte" -> "the": the one slip that changes the first letter
+        if swapped in self.vocab and swapped != word:
+            return [swapped]  # "hte" -> "the", "fo" -> "of": the one slip that changes the first letter
         scored = []
         for w in self.by_letter.get(word[0], ()):
             if len(word) < 3 and len(w) > 3 or len(word) >= 3 and len(w) < 3:
@@ -261,7 +262,7 @@ def lattice(ws: list[Word], lex: Lexicon) -> Lattice:
         for c in cands:
             corrections.append((w.text, c))
             for sense in lex.lookup(c):
-                edges.append(Edge(i, i + 1, sense, c, cost=1, typed=w.text))
+                edges.append(Edge(i, i + 1, sense, c, cost=1, typed=w.text, read_as=c))
             # A corrected word may complete a phrase: "on tpo of" -> "on top of".
             edges.extend(_phrases_through(kept, i, c, lex))
     return Lattice(tuple(kept), tuple(edges), tuple(corrections), tuple(ignored), tuple(unknown))
@@ -294,5 +295,5 @@ def _phrases_through(kept: list[Word], i: int, corrected: str, lex: Lexicon) -> 
                 continue
             entry = " ".join(texts[a:b])
             for sense in lex.lookup(entry):
-                out.append(Edge(a, b, sense, entry, cost=1, typed=kept[i].text))
+                out.append(Edge(a, b, sense, entry, cost=1, typed=kept[i].text, read_as=corrected))
     return out
