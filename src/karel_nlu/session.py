@@ -124,8 +124,8 @@ class Session:
         if m:
             return self._teach_kind(m.group(1).lower(), m.group(3))
         m = dlg.NAME.match(line)
-        if m and m.group(2).lower() not in self.lex.senses:
-            return self._teach_name(m.group(1), m.group(2).lower())
+        if m and all(s.cat == "N" and s.value.kind == "name" for s in self.lex.lookup(m.group(2).lower())):
+            return self._teach_name(m.group(1), m.group(2).lower())  # a new name, or a name given again
         m = CORRECTION.match(line)
         if m and self.history:
             return self._correct(m.group(1))

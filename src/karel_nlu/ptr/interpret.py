@@ -20,7 +20,7 @@ from karel_nlu.ptr import planner, schemas
 from karel_nlu.ptr.goals import Created, Placed, RobotAt
 from karel_nlu.ptr.memory import Memory
 from karel_nlu.ptr.planner import NoPlan, Plan
-from karel_nlu.ptr.referents import Ambiguous, Context, GroundingError
+from karel_nlu.ptr.referents import Ambiguous, Context, GroundingError, PronounChoice
 from karel_nlu.stp.convert import Conversion, Reading, convert
 from karel_nlu.stp.lexicon import Lexicon, lexicon
 from karel_nlu.stp.predicate import Entity, Predicate, infer
@@ -111,7 +111,7 @@ def _try(reading: Reading, world: World, memory: Memory, lex: Lexicon, ask: bool
             intent = schemas.build(p, ctx, lex)
             plan = planner.plan(w, intent.goal)
         except Ambiguous as exc:
-            if not ask and exc.options:
+            if (not ask or isinstance(exc, PronounChoice)) and exc.options:
                 # No questions: take the option whose plan is simplest,
                 # trying the whole reading again from the start for each.
                 best = _best_choice(reading, exc, world, memory, lex, choices, dialogue)

@@ -39,6 +39,12 @@ class Ambiguous(KarelError):
         super().__init__(message)
 
 
+class PronounChoice(Ambiguous):
+    """'It' could be the thing last spoken of or the thing held: not worth a
+    question. The interpreter takes whichever makes the simpler plan, and
+    says which it took."""
+
+
 @dataclass
 class Context:
     world: World
@@ -89,7 +95,14 @@ def columns(world: World) -> list[Group]:
 def ground(e: Entity, ctx: Context) -> Grounding:
     """What the description means in ctx.world, with how many it asks for."""
     if e in ctx.choices:
-        return Grounding(e, (ctx.choices[e],), "one")
+        choice = ctx.choices[e]
+        if e.pronoun in ("it", "that") and choice != ctx.memory.it:
+            from karel_nlu.ptr.describe import describe
+
+            note = f"By '{e.word or e.pronoun}', I assume you mean {describe(ctx.world, choice)}."
+            if note not in ctx.guesses:
+                ctx.guesses.append(note)
+        return Grounding(e, (choice,), "one")
     cands = _whole(candidates(e, ctx), ctx.world)
     mode, count = _mode(e)
     _note_landmarks(e, cands, ctx)
@@ -213,17 +226,18 @@ def _pronoun(e: Entity, ctx: Context) -> list[Referent]:
     it = m.it if m.it in world.things else world.robot.holding
     if it is None:
         return []
-    if it not in ctx.mentioned:
-        others = {t for t in m.mentioned[-3:] if t in world.things and t != it}
-        held = world.robot.holding
-        if held is not None and held != it:
-            others.add(held)
-        if others:
-            from karel_nlu.ptr.describe import describe
+    held = world.robot.holding
+    if it in ctx.mentioned:
+        return [it]  # spoken of earlier in this very sentence: no guess
+    if held is not None and held != it:
+        raise PronounChoice(e, [it, held], "")
+    others = [t for t in m.mentioned[-3:] if t in world.things and t != it]
+    if others and it != held:
+        from karel_nlu.ptr.describe import describe
 
-            note = f"By '{e.word or e.pronoun}', I assume you mean {describe(world, it)}."
-            if note not in ctx.guesses:
-                ctx.guesses.append(note)
+        note = f"By '{e.word or e.pronoun}', I assume you mean {describe(world, it)}."
+        if note not in ctx.guesses:
+            ctx.guesses.append(note)
     return [it]
 
 

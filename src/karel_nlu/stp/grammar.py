@@ -162,6 +162,7 @@ RC -> REL COP MODS              : rc_mods
 
 # --- destinations, directions and measures
 GOAL -> PP                      : first
+GOAL -> NP                      : goal_here
 GOAL -> TO NP                   : goal_to_np
 GOAL -> TO PP                   : goal_to_pp
 GOAL -> DIR                     : goal_dir

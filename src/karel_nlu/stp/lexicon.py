@@ -68,6 +68,7 @@ class Sense:
     value: Any = None
     plural: bool = False
     form: str = ""  # "past", "ing", "s" for verbs
+    cost: float = 0  # a second sense of a word costs a little: "table" is first a table
 
 
 @dataclass(eq=False)  # identity hash: lexicons are cached and used as cache keys
@@ -261,11 +262,15 @@ def _add_nouns(lex: Lexicon, kb: KnowledgeBase) -> None:
         if kind not in kinds:
             raise c.fail(spec.key_line("kind"), f"{what} needs a kind: one of {', '.join(sorted(kinds))}")
         n = Noun(kind=kind, noun=name)
+        type_words = {w for t in kb.types.values() for w in (t.name, *t.words)}
         for w in _words(c, spec.get("words", [name]), spec.key_line("words"), f"'words' of {what}"):
-            lex.add(w, Sense("N", n))
+            # "table" is a table where there is one, else the board: the
+            # second sense of a word that names a kind of thing costs a little.
+            extra = 0.1 if w in type_words else 0
+            lex.add(w, Sense("N", n, cost=extra))
             if kind not in ("robot", "speaker", "here"):
                 for p in plural_forms(w):
-                    lex.add(p, Sense("N", n, plural=True))
+                    lex.add(p, Sense("N", n, plural=True, cost=extra))
     data, c = _section(kb, "units")
     units = c.mapping(data, 1, "'units'")
     for w in _words(c, units.get("words"), units.key_line("words"), "'units: words'"):

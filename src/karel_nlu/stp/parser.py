@@ -181,7 +181,7 @@ class Forest:
                 v = self.leaf(e)
                 if v is not None:
                     corr = ((e.typed, e.read_as or e.text),) if e.typed else ()
-                    out.append(Alt(e.cost, v, corr, lhs, (), (e.text,)))
+                    out.append(Alt(e.cost + e.sense.cost, v, corr, lhs, (), (e.text,)))
         else:
             rule = self.rules[(lhs, tuple(s.symbol() for s in edge.rhs()))]
             act = self.actions[rule.action]

@@ -545,6 +545,11 @@ class Actions:
         return Predicate("between", goal=pair, word=r.word)
 
     @staticmethod
+    def goal_here(np: Entity):
+        """"put a diamond here": a place named by itself."""
+        return Predicate("at", goal=np, word="") if np.kind == "here" else None
+
+    @staticmethod
     def goal_to_np(t: Lex, np: Entity):
         return Predicate("to", goal=np, word=t.text)
 
