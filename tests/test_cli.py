@@ -162,5 +162,5 @@ def test_eval_on_a_few_commands(tmp_path) -> None:
     done = next(x for x in recs if x["final"] is not None)
     assert set(done) == {"id", "final", "status", "message"}
     assert set(done["final"]) == {"gripper", "blocks"}
-    x, y, z, color, kind = done["final"]["blocks"][0]
+    x, y, _, color, kind = done["final"]["blocks"][0]
     assert 0 <= x <= 7 and 0 <= y <= 7 and color in "BCRYGMXW" and kind in (1, 2)

@@ -25,8 +25,7 @@ def test_the_shrdlu_conversation_holds_every_expectation(capsys) -> None:
         if not ln.lower().startswith("expect"):
             assert lines[i + 1].lower().startswith("expect"), ln
     code = main(["run", str(path), "--dialogue"])
-    out, err = capsys.readouterr()
-    assert code == 0, err
+    assert code == 0, capsys.readouterr().err
 
 
 def test_pronouns_across_turns_and_the_guess_said_aloud() -> None:

@@ -43,7 +43,7 @@ class Taught:
         return user_dir() / "knowledge.yaml"
 
     @classmethod
-    def load(cls, path: Path | None = None) -> "Taught":
+    def load(cls, path: Path | None = None) -> Taught:
         p = path or cls.path()
         if not p.exists():
             return cls()

@@ -112,8 +112,8 @@ def _run_chunk(cmds: list[Command]) -> list[Result]:
 def run_all(cmds: list[Command], boards: dict, jobs: int = 1) -> list[Result]:
     _BOARDS.clear()
     _BOARDS.update(boards)
-    from karel_nlu.stp.lexicon import lexicon
     from karel_nlu.stp.grammar import compiled
+    from karel_nlu.stp.lexicon import lexicon
 
     lexicon(), compiled()  # loaded once, before any fork
     if jobs <= 1 or len(cmds) < 20:

@@ -17,7 +17,7 @@ from typing import Any
 from karel_nlu import yamlfile
 from karel_nlu.errors import FileError
 from karel_nlu.paths import knowledge_dir
-from karel_nlu.yamlfile import Map, Seq
+from karel_nlu.yamlfile import Map
 
 
 @dataclass(frozen=True)

@@ -70,7 +70,7 @@ class Repl:
     def show_response(self, r: Response) -> None:
         if self.explain and r.outcome is not None:
             for ev in r.outcome.trace:
-                self.say(("  " if ev.stage != "stp" else "  ") + ev.message, "dim")
+                self.say("  " + ev.message, "dim")
         style = {"done": "bold green", "answer": "bold cyan", "clarify": "bold yellow",
                  "error": "bold red"}.get(r.status)
         self.say(r.message, style)

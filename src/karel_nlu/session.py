@@ -5,6 +5,7 @@ instruction files, dialogue replay and the benchmarks all go through
 
 from __future__ import annotations
 
+import itertools
 import re
 from dataclasses import dataclass, field
 
@@ -14,7 +15,7 @@ from karel_nlu.ptr.interpret import Outcome, execute
 from karel_nlu.ptr.memory import Memory
 from karel_nlu.ptr.referents import Ambiguous, Context, candidates
 from karel_nlu.stp.convert import Conversion, Reading, convert
-from karel_nlu.stp.predicate import Entity, Predicate, Relation
+from karel_nlu.stp.predicate import Entity, Predicate
 from karel_nlu.world.model import World
 
 OUTSIDE = ("I am Karel, a robot in this grid world: I can move around, pick things up, put them "
@@ -185,7 +186,7 @@ class Session:
         from karel_nlu.world import physics
         from karel_nlu.world.model import Thing
 
-        for below, above in zip(parts, parts[1:]):
+        for below, above in itertools.pairwise(parts):
             why = physics.support_problem(Thing("a", below.kind), Thing("b", above.kind))
             if why:
                 return Response("error", f"That can't be built: {why}.")

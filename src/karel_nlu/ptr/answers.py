@@ -208,8 +208,7 @@ def _yes_no(p: Predicate, ctx: Context) -> Answer:
         if ok:
             return Answer("yes", True, "Yes.", [x] if isinstance(x, str) else [])
         text, _ = place_of(world, x)
-        subject = "it is" if isinstance(x, str) else "it is"
-        return Answer("no", False, f"No, {subject} {text}.", [x] if isinstance(x, str) else [])
+        return Answer("no", False, f"No, it is {text}.", [x] if isinstance(x, str) else [])
     found = [x for x in _matching(e, ctx) if isinstance(x, str)]
     if found:
         return Answer("yes", True, f"Yes, {_list(world, found)}.", found)
@@ -268,8 +267,7 @@ def _what_is(p: Predicate, ctx: Context) -> Answer:
     world = ctx.world
     x = g.single
     if isinstance(x, str):
-        t = world.things[x]
-        text, xy = place_of(world, x)
+        text, _ = place_of(world, x)
         return Answer("things", [x], f"It is {describe(world, x)}, {text}.", [x])
     return Answer("text", describe(world, x), _cap(describe(world, x)) + ".", [])
 
@@ -278,7 +276,6 @@ def check(p: Predicate, ctx: Context) -> tuple[bool, str]:
     """Is a statement true of the world? With what was found, for a message."""
     world = ctx.world
     if p.verb == "have" and p.subject is not None and kind_of(world, p.subject) == "robot":
-        kind = kind_of(world, p.object)
         a = _count(Predicate("have", subject=p.subject, object=p.object, question="count"), ctx)
         want = p.object.count if p.object.count is not None else None
         if want is None:

@@ -23,7 +23,7 @@ from karel_nlu.ptr.planner import NoPlan, Plan
 from karel_nlu.ptr.referents import Ambiguous, Context, GroundingError, PronounChoice
 from karel_nlu.stp.convert import Conversion, Reading, convert
 from karel_nlu.stp.lexicon import Lexicon, lexicon
-from karel_nlu.stp.predicate import Entity, Predicate, infer
+from karel_nlu.stp.predicate import Predicate, infer
 from karel_nlu.world.actions import ActionError
 from karel_nlu.world.model import World
 
@@ -165,7 +165,7 @@ def _best_choice(reading: Reading, exc: Ambiguous, world: World, memory: Memory,
     return best
 
 
-def _simplicity(att: "_Attempt") -> tuple:
+def _simplicity(att: _Attempt) -> tuple:
     indirect = sum(1 for d in att.done for o in d.intent.goal.options[:1] for lit in o
                    if getattr(getattr(lit, "target", None), "indirect", False))
     return (att.idle, indirect, att.steps, att.length)

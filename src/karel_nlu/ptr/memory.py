@@ -18,7 +18,7 @@ class Memory:
     mentioned: tuple[str, ...] = field(default=())  # in order, most recent last
 
     def mention(self, ids: tuple[str, ...] | list[str], kind: str | None = None,
-                colors: tuple[str, ...] | None = None) -> "Memory":
+                colors: tuple[str, ...] | None = None) -> Memory:
         ids = tuple(dict.fromkeys(ids))
         if not ids:
             return self
@@ -28,7 +28,7 @@ class Memory:
         return replace(self, it=it, them=them, kind=kind or self.kind,
                        colors=self.colors if colors is None else colors, mentioned=mentioned[-20:])
 
-    def forget(self, tid: str) -> "Memory":
+    def forget(self, tid: str) -> Memory:
         """A thing that is gone (a diamond back in the bag) cannot be 'it'."""
         return replace(self, it=None if self.it == tid else self.it,
                        them=tuple(t for t in self.them if t != tid),

@@ -19,8 +19,19 @@ from dataclasses import dataclass, field
 
 from karel_nlu.errors import KarelError
 from karel_nlu.ptr import spatial
-from karel_nlu.ptr.goals import (Conjunction, Created, Facing, Goal, Grasped, Holding, InBag, Literal,
-                                 Placed, Released, RobotAt)
+from karel_nlu.ptr.goals import (
+    Conjunction,
+    Created,
+    Facing,
+    Goal,
+    Grasped,
+    Holding,
+    InBag,
+    Literal,
+    Placed,
+    Released,
+    RobotAt,
+)
 from karel_nlu.ptr.spatial import Target
 from karel_nlu.world import actions as A
 from karel_nlu.world import physics

@@ -11,8 +11,8 @@ it). Superlatives, ordinals and position words pick among what is left.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
-from typing import Any, Union
+from dataclasses import dataclass, field
+from typing import Any
 
 from karel_nlu.errors import KarelError
 from karel_nlu.ptr import spatial
@@ -85,7 +85,7 @@ def columns(world: World) -> list[Group]:
     whole columns and their lower parts ("the red and green tower" under the
     pyramid on top of it), tallest first."""
     out = []
-    for c, s in sorted(world.stacks.items()):
+    for _, s in sorted(world.stacks.items()):
         for n in range(len(s), 1, -1):
             out.append(Group(s[:n]))
     return out
@@ -137,7 +137,7 @@ def _mode(e: Entity) -> tuple[str, int]:
         return "all", 1
     if e.count is not None and e.count > 1:
         return "count", e.count
-    if e.det in ("a", "any") or e.other and e.det is None and False:
+    if e.det in ("a", "any") or (e.other and e.det is None and False):
         return "any", 1
     if e.plural and e.det in ("the", None) and e.kind not in ("region",):
         return "all", 1
@@ -305,7 +305,7 @@ def _defined(e: Entity, ctx: Context) -> list[Referent]:
     parts = ctx.dialogue.kinds.get(e.noun, []) if ctx.dialogue is not None else []
     world = ctx.world
     out = []
-    for cell, stack in sorted(world.stacks.items()):
+    for _, stack in sorted(world.stacks.items()):
         for start in range(0, len(stack) - len(parts) + 1):
             run = stack[start:start + len(parts)]
             if all(world.things[t].type == p.kind and (p.color is None or world.things[t].color == p.color)
@@ -542,8 +542,9 @@ def _bulk(world: World, r: Referent) -> float:
 
 
 def _reading_order(world: World, r: Referent) -> tuple:
+    """"The second block": counted from the left, then from the top."""
     x, y = spatial.point(world, r)
-    return (x, -y) if world.view is View.SIDE else (x, -y)
+    return (x, -y)
 
 
 # ----- words for messages ------------------------------------------------------------
@@ -588,6 +589,3 @@ def predicate_entities(p: Predicate) -> list[Entity]:
             out.extend(predicate_entities(x))
     return out
 
-
-Ref = Union[str, Group, Place]
-_ = replace

@@ -11,8 +11,17 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from karel_nlu.ptr import spatial
-from karel_nlu.ptr.goals import (Created, Facing, Goal, Grasped, Holding, InBag, Placed, Released,
-                                 RobotAt)
+from karel_nlu.ptr.goals import (
+    Created,
+    Facing,
+    Goal,
+    Grasped,
+    Holding,
+    InBag,
+    Placed,
+    Released,
+    RobotAt,
+)
 from karel_nlu.ptr.referents import Context, Grounding, GroundingError, ground, kind_of
 from karel_nlu.ptr.spatial import ROBOT, Group, Place, Target
 from karel_nlu.stp.lexicon import Lexicon
@@ -211,7 +220,7 @@ def _direction(concept: str, mover: str | None, ctx: Context, n: int | None, tra
     k = n or 1
     cell = (origin[0] + step[0] * k, origin[1] + step[1] * k)
     if not world.in_bounds(cell):
-        raise Impossible(f"That would take it off the edge of the world.")
+        raise Impossible("That would take it off the edge of the world.")
     ref = world.display(origin, world.level_of(mover) if mover and not world.is_held(mover) else 0)
     return [Target(cell, ref, spatial.surface(world, cell))]
 
@@ -236,7 +245,7 @@ def _take(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
             else:
                 raise Impossible("I can only hold one thing at a time.")
         else:
-            picks = g.options if g.mode == "all" else g.options
+            picks = g.options
             if g.mode == "count":
                 return _remember(Intent(Goal(tuple(tuple(InBag(t) for t in combo)
                                                    for combo in _combos(picks, g.count)), ordered=False),
@@ -259,7 +268,6 @@ def _combos(items, k):
 
 
 def _place(p: Predicate, obj: Entity | None, ctx: Context, keep: bool = False) -> Intent:
-    world = ctx.world
     item = _bag_item(obj, ctx)
     verb = p.word or p.verb
     if p.goal is None:
@@ -406,7 +414,7 @@ def _create(p: Predicate, obj: Entity | None, ctx: Context, item: str | None = N
         kind = kind_of(world, obj) if obj else "diamond"
         if physics.is_countable(kind):
             raise Impossible(f"My bag has no {physics.plural(kind)} left.")
-        raise Impossible(f"I can only make things appear from my bag, like diamonds.")
+        raise Impossible("I can only make things appear from my bag, like diamonds.")
     ts = targets(p.goal, None, ctx)
     if not ts:
         raise Impossible(_no_place(p))

@@ -58,7 +58,7 @@ class Conversion:
         return best.corrections if best else ()
 
 
-_ACTIONS: "weakref.WeakKeyDictionary[Lexicon, dict]" = weakref.WeakKeyDictionary()
+_ACTIONS: weakref.WeakKeyDictionary[Lexicon, dict] = weakref.WeakKeyDictionary()
 
 
 def _actions(lex: Lexicon) -> dict:

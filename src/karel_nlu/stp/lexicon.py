@@ -232,7 +232,7 @@ def _add_verbs(lex: Lexicon, kb: KnowledgeBase) -> None:
                     lex.add(f, Sense("V", entry, form="past"))
     # The head of a particle verb must be a verb token of its own, so that
     # "make a diamond appear" parses as make ... appear.
-    for word, entry in list(lex.verbs.items()):
+    for entry in list(lex.verbs.values()):
         if entry.particle and not any(s.cat == "V" for s in lex.lookup(entry.head)):
             head = Verb(name=entry.head, base=entry.base, frames=entry.frames, head=entry.head,
                         needs_particle=True)

@@ -13,9 +13,10 @@ costs what its chart costs.
 from __future__ import annotations
 
 import itertools
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Any, Callable
+from typing import Any
 
 from karel_nlu.stp.grammar import START, compiled
 from karel_nlu.stp.tokens import Edge, Lattice
@@ -32,7 +33,7 @@ class Alt:
     value: Any
     corrections: tuple[tuple[str, str], ...] = ()
     label: str = ""
-    kids: tuple["Alt", ...] = ()
+    kids: tuple[Alt, ...] = ()
     words: tuple[str, ...] = ()
 
     def tree(self):
@@ -52,7 +53,6 @@ def _rules():
     of complete edges, a fraction of the dead ends."""
     from nltk.parse.chart import BottomUpPredictCombineRule, SingleEdgeFundamentalRule, TreeEdge
 
-    grammar, _ = compiled()
     first = first_sets()
 
     class Predict(BottomUpPredictCombineRule):
@@ -134,7 +134,7 @@ def build_chart(lat: Lattice):
     for e in lat.edges:
         lexical.setdefault((e.start, e.end, e.sense.cat), []).append(e)
     starts: list[set] = [set() for _ in range(n)]
-    for (i, j, cat) in lexical:
+    for (i, _, cat) in lexical:
         starts[i].add(cat)
     agenda = []
     for (i, j, cat) in lexical:

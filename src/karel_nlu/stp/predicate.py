@@ -48,7 +48,7 @@ class Relation:
     "nearest to the box", "between the box and the tower"."""
 
     concept: str
-    landmarks: tuple["Landmark", ...] = ()
+    landmarks: tuple[Landmark, ...] = ()
     measure: Measure | None = None
     negated: bool = False
     word: str = field(default="", compare=False)
@@ -92,7 +92,7 @@ class Entity:
     def is_place(self) -> bool:
         return self.kind in ("region", "cell", "board") or self.cell is not None
 
-    def with_(self, **changes) -> "Entity":
+    def with_(self, **changes) -> Entity:
         return replace(self, **changes)
 
     def text(self, det: bool = True) -> str:
@@ -173,7 +173,7 @@ class Predicate:
     verb: str
     subject: Entity | None = None
     object: Entity | None = None
-    goal: Union["Predicate", Entity, None] = None
+    goal: Predicate | Entity | None = None
     measure: Measure | None = None
     base: tuple[str, ...] = ()  # the atomic verbs this verb reduces to
     inferred: frozenset[str] = frozenset()  # which arguments were filled in by inference

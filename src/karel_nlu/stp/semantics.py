@@ -320,7 +320,7 @@ class Actions:
 
     @staticmethod
     def np_quant(q: Lex, nom: Entity):
-        if nom.kind in ("robot", "speaker") or nom.is_place and nom.kind != "region":
+        if nom.kind in ("robot", "speaker") or (nom.is_place and nom.kind != "region"):
             return None
         return nom.with_(det="all", plural=nom.plural or q.text in ("all", "both"))
 
@@ -521,7 +521,7 @@ class Actions:
         return Held()
 
     @staticmethod
-    def rc_mods(rel, cop, mods: "Mods"):
+    def rc_mods(rel, cop, mods: Mods):
         """"the ball that is red": the adjectives after the noun."""
         return mods
 

@@ -190,7 +190,7 @@ class Speller:
             return [swapped]  # "hte" -> "the", "fo" -> "of": the one slip that changes the first letter
         scored = []
         for w in self.by_letter.get(word[0], ()):
-            if len(word) < 3 and len(w) > 3 or len(word) >= 3 and len(w) < 3:
+            if (len(word) < 3 and len(w) > 3) or (len(word) >= 3 and len(w) < 3):
                 continue
             d = edit_distance(word, w, limit)
             if d <= limit:

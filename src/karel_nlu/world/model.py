@@ -18,10 +18,10 @@ undo and all-or-nothing execution trivial.
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from enum import Enum
 from functools import cached_property
-from typing import Iterator, Mapping
 
 Cell = tuple[int, int]
 
@@ -42,19 +42,19 @@ class Heading(str, Enum):
         return _DELTAS[self]
 
     @property
-    def left(self) -> "Heading":
+    def left(self) -> Heading:
         return _ORDER[(_ORDER.index(self) - 1) % 4]
 
     @property
-    def right(self) -> "Heading":
+    def right(self) -> Heading:
         return _ORDER[(_ORDER.index(self) + 1) % 4]
 
     @property
-    def opposite(self) -> "Heading":
+    def opposite(self) -> Heading:
         return _ORDER[(_ORDER.index(self) + 2) % 4]
 
     @classmethod
-    def parse(cls, text: str) -> "Heading":
+    def parse(cls, text: str) -> Heading:
         t = text.strip().lower()
         for h in cls:
             if t in (h.value, h.value[0]):
@@ -87,7 +87,7 @@ class Wall:
     def sort_key(self) -> tuple:
         return (self.cell, self.side.value if self.side else "")
 
-    def normal(self) -> "Wall":
+    def normal(self) -> Wall:
         if self.side is None:
             return self
         x, y = self.cell
@@ -306,7 +306,7 @@ class World:
             n += 1
         return f"{kind}{n}"
 
-    def replace(self, **changes) -> "World":
+    def replace(self, **changes) -> World:
         return replace(self, **changes)
 
     # ----- state as data --------------------------------------------------

@@ -363,7 +363,6 @@ def _check_laws(world: World, where: dict, given_level: dict, r: _Reader, data: 
 
 def dump(world: World) -> str:
     """The world as a YAML world file (loads back to an equal world)."""
-    import yaml
 
     robot: dict[str, Any] = {"at": list(world.display(world.robot.cell, world.robot.level)),
                              "facing": world.robot.facing.value}
