@@ -364,30 +364,39 @@ def _past_match(p: Predicate, ctx: Context, step) -> bool:
     return step.kind in ("take", "place", "travel", "release")
 
 
-def _did(p: Predicate, ctx: Context) -> Answer:
-    wanted = set(x for x in _matching(p.object.with_(det="a"), ctx) if isinstance(x, str))
-    phrase = p.object.text()
+def _last_event(p: Predicate, ctx: Context):
+    """The most recent step that did what the question asks about (took,
+    moved) to a thing the question describes, with the instruction it was
+    part of and the things it touched; None if nothing like it happened."""
+    wanted = {x for x in _matching(p.object.with_(det="a"), ctx) if isinstance(x, str)}
     for out, step in _events(ctx):
         hit = [m for m in step.moved if m in wanted]
         if hit and _past_match(p, ctx, step):
             said = out.conversion.text.strip() if out.conversion else ""
-            return Answer("yes", True, f"Yes: I {step.text} when you said '{said}'.", hit)
-    verb = {"lift": "picked up", "hold": "held", "put": "put down", "drop": "dropped"}.get(p.verb, p.verb + "d")
-    return Answer("no", False, f"No, I have not {verb} {phrase}.", [])
+            return step, said, hit
+    return None
+
+
+_PAST = {"lift": "picked up", "hold": "held", "put": "put down", "drop": "dropped", "move": "moved"}
+
+
+def _did(p: Predicate, ctx: Context) -> Answer:
+    found = _last_event(p, ctx)
+    if found:
+        step, said, hit = found
+        return Answer("yes", True, f"Yes: I {step.text} when you said '{said}'.", hit)
+    return Answer("no", False, f"No, I have not {_PAST.get(p.verb, p.verb + 'd')} {p.object.text()}.", [])
 
 
 def _why(p: Predicate, ctx: Context) -> Answer:
-    wanted = set(x for x in _matching(p.object.with_(det="a"), ctx) if isinstance(x, str))
-    phrase = p.object.text()
-    for out, step in _events(ctx):
-        hit = [m for m in step.moved if m in wanted]
-        if hit and _past_match(p, ctx, step):
-            if step.reason:
-                return Answer("text", step.reason, _cap(step.reason) + ".", hit)
-            said = out.conversion.text.strip() if out.conversion else ""
-            return Answer("text", said, f"Because you asked me to: '{said}'.", hit)
-    verb = {"lift": "picked up", "move": "moved", "put": "put"}.get(p.verb, p.verb + "d")
-    return Answer("no", False, f"I haven't {verb} {phrase}, so there is no reason to give.", [])
+    found = _last_event(p, ctx)
+    if found:
+        step, said, hit = found
+        if step.reason:
+            return Answer("text", step.reason, _cap(step.reason) + ".", hit)
+        return Answer("text", said, f"Because you asked me to: '{said}'.", hit)
+    verb = _PAST.get(p.verb, p.verb + "d")
+    return Answer("no", False, f"I haven't {verb} {p.object.text()}, so there is no reason to give.", [])
 
 
 def _own(p: Predicate, ctx: Context) -> Answer:

@@ -143,12 +143,16 @@ def _name(t: Thing) -> str:
     return f"{t.color} {t.type}" if t.color else t.type
 
 
-def _taking(world: World, action: Action, countable: bool) -> tuple[World, str]:
-    """Remove the thing the robot reaches (top of stack, or inside the container
-    on top) and return the world without it and its id."""
+def _reach(world: World, action: Action) -> None:
     why = reach_problem(world)
     if why:
         raise ActionError(world, action, why)
+
+
+def _taking(world: World, action: Action, countable: bool) -> tuple[World, str]:
+    """Remove the thing the robot reaches (top of stack, or inside the container
+    on top) and return the world without it and its id."""
+    _reach(world, action)
     cell = world.robot.cell
     top = world.top(cell)
     if action.inside:
@@ -182,9 +186,7 @@ def _taking(world: World, action: Action, countable: bool) -> tuple[World, str]:
 def _placing(world: World, action: Action, thing: Thing) -> World:
     """Put `thing` (already in world.things) on top of the stack here, or
     inside the container on top."""
-    why = reach_problem(world)
-    if why:
-        raise ActionError(world, action, why)
+    _reach(world, action)
     cell = world.robot.cell
     top = world.top(cell)
     if action.inside:
