@@ -188,5 +188,9 @@ def read_knowledge(directory: Path, extra: tuple[Path, ...] = ()) -> KnowledgeBa
 
 @lru_cache(maxsize=1)
 def knowledge() -> KnowledgeBase:
-    """The built-in knowledge base, read once per process."""
-    return read_knowledge(knowledge_dir())
+    """The built-in knowledge base, read once per process (and kept in the
+    on-disk cache between runs, see cache.py)."""
+    from karel_nlu.cache import cached, signature
+
+    d = knowledge_dir()
+    return cached("knowledge", signature(d), lambda: read_knowledge(d))

@@ -372,7 +372,11 @@ def build_lexicon(kb: KnowledgeBase) -> Lexicon:
 
 @lru_cache(maxsize=1)
 def lexicon() -> Lexicon:
-    return build_lexicon(knowledge())
+    """The lexicon of the built-in knowledge base, built once (and cached on disk)."""
+    from karel_nlu.cache import cached, signature
+    from karel_nlu.paths import knowledge_dir
+
+    return cached("lexicon", signature(knowledge_dir()), lambda: build_lexicon(knowledge()))
 
 
 def describe(lex: Lexicon, word: str) -> str:
