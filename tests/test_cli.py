@@ -123,6 +123,7 @@ def test_run_jsonl(tmp_path) -> None:
     assert [x["status"] for x in recs] == ["done", "answer"]
     assert set(recs[0]) >= {"line", "input", "status", "predicates", "plan", "message"}
     assert recs[0]["plan"][-1] == "put(diamond)"
+    assert {"stage": "ptr", "message": "The exact destination is at: [10, 4]"} in recs[0]["trace"]
     assert recs[1]["answer"]["kind"] == "place" and recs[1]["answer"]["value"] == [10, 4]
 
 

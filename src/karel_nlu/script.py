@@ -61,7 +61,8 @@ def _record(line: Line, r: Response, world_after: World) -> dict:
     rec = {"line": line.number, "input": line.text, "status": r.status,
            "predicates": [jsonout.predicate(p) for p in (out.reading.predicates if out and out.reading else ())],
            "plan": [str(a) for a in out.actions] if out and out.status == "done" else [],
-           "message": r.message}
+           "message": r.message,
+           "trace": [{"stage": ev.stage, "message": ev.message} for ev in (out.trace if out else ())]}
     if out is not None and out.answer is not None:
         rec["answer"] = {"kind": out.answer.kind, "value": out.answer.value, "things": out.answer.things,
                          "message": r.message}
