@@ -260,6 +260,9 @@ def _ask(conv: Conversion, world: World, memory: Memory, lex: Lexicon, trace: li
                 a = answers.Answer("yes" if ok else "no", ok, ("Yes, that's right. " if ok else "No. ") + why)
             else:
                 a = answers.answer(p, ctx)
+        except PronounChoice as exc:
+            # 'it' in a question: the thing last spoken of, said aloud
+            return _ask(conv, world, memory, lex, trace, {**choices, exc.entity: exc.options[0]}, ask, dialogue)
         except Ambiguous as exc:
             if ask:
                 return Outcome("clarify", exc.message, world, memory, conv, r, trace=trace, error=exc, question=exc)
@@ -270,7 +273,7 @@ def _ask(conv: Conversion, world: World, memory: Memory, lex: Lexicon, trace: li
             continue
         trace.extend(_reading_trace(r, lex))
         mem = memory.mention(a.things[:1] if len(a.things) == 1 else a.things)
-        return Outcome("answer", a.message, world, mem, conv, r, trace=trace, answer=a)
+        return Outcome("answer", a.message, world, mem, conv, r, trace=trace, answer=a, guesses=ctx.guesses)
     err = first or KarelError("I don't know how to answer that.")
     return Outcome("error", err.message, world, memory, conv, conv.best, trace=trace, error=err)
 

@@ -146,6 +146,8 @@ def _mode(e: Entity) -> tuple[str, int]:
 
 def candidates(e: Entity, ctx: Context) -> list[Referent]:
     """Everything the description fits, before "the"/"a"/"all" are applied."""
+    if e in ctx.choices:  # chosen already: by the person, or for the simpler plan
+        return [ctx.choices[e]]
     world = ctx.world
     if e.pronoun in ("it", "that", "them") and e.kind == "thing":
         return _pronoun(e, ctx)
@@ -442,7 +444,8 @@ def _pick(e: Entity, pool: list[Referent], ctx: Context) -> list[Referent]:
             # one just beside it.
             lms = _landmarks(r, ctx)
             pool = _extreme(pool, lambda ref: min(spatial.distance(world, ref, lm) for lm in lms))
-        elif r.concept == "above" and r.landmarks and pool and len(pool) > 1:
+        elif r.concept == "above" and r.landmarks and len(pool) > 1 and all(isinstance(x, (str, Group))
+                                                                             for x in pool):
             lms = _landmarks(r, ctx)
             direct = [ref for ref in pool if any(spatial.holds(world, "on", _bottom(ref), lm) for lm in lms)]
             pool = direct or pool

@@ -34,6 +34,7 @@ class UnknownWord(KarelError):
     kind = "unknown_word"
 
     def __init__(self, word: str, nearest: list[str], close: bool = True):
+        nearest = list(dict.fromkeys(nearest))
         self.word = word
         self.nearest = nearest
         if not nearest:
