@@ -120,7 +120,8 @@ support: [support, "hold up", bear, carry, "stand on", "sit on", "rest on", "be 
 owner: {speaker: [mine, "my own", "for me"], robot: [yours, "your own"]}
 
 # Ways of asking politely, and words that add nothing to an instruction.
-polite: ["can you", "could you", "would you", "will you", "can you please", "could you please",
+polite: ["tell me", "can you tell me", "could you tell me", "please tell me", "do you know", "i wonder",
+         "can you", "could you", "would you", "will you", "can you please", "could you please",
          "would you please", "will you please", "please can you", "please could you", "i want you to",
          "i would like you to", "i need you to", "you should", "you must", "you need to",
          "go ahead and", "try to", "be so kind as to", ok, okay, so, robot, karel, hey, hi, hello,

@@ -12,9 +12,8 @@ answer. Of the alternatives of a goal the planner keeps the cheapest plan.
 
 from __future__ import annotations
 
-import heapq
-import itertools
 import time
+from collections import deque
 from dataclasses import dataclass, field
 
 from karel_nlu.errors import KarelError
@@ -80,99 +79,141 @@ class _Deadline:
 
 
 # ----- paths ---------------------------------------------------------------------
-def _mover(world: World):
-    """A fast test of whether the robot may step from one state to the next."""
-    side = world.view is View.SIDE
-    if side:
-        solid = set()
-        for cell, stack in world.stacks.items():
-            for tid in stack:
-                t = world.things[tid]
-                if physics.blocks_path(t, world):
-                    lv = world.level_of(tid)
-                    solid.update((cell[0], lv + k) for k in range(t.height))
-        w, h = world.width, world.levels
+_DIR_INDEX = {Heading.NORTH: 0, Heading.EAST: 1, Heading.SOUTH: 2, Heading.WEST: 3}
 
-        def ok(x: int, y: int, nx: int, ny: int) -> bool:
-            return 1 <= nx <= w and 0 <= ny < h and (nx, ny) not in solid
-        return ok
-    walls = world.walls
-    w, d = world.width, world.depth
-    if not walls:
-        def ok_open(x: int, y: int, nx: int, ny: int) -> bool:
-            return 1 <= nx <= w and 1 <= ny <= d
-        return ok_open
 
-    def ok_walls(x: int, y: int, nx: int, ny: int) -> bool:
-        return 1 <= nx <= w and 1 <= ny <= d and not world.wall_between((x, y), (nx, ny))
-    return ok_walls
+class _Grid:
+    """The plane the robot moves in, as flat arrays: a top view's cells, or
+    a side view's (x, level) places. `open[i * 4 + d]` says whether the robot
+    may step from place i in direction d (north, east, south, west), so that
+    searches never touch the world model in their inner loop."""
+
+    DIRS = (Heading.NORTH, Heading.EAST, Heading.SOUTH, Heading.WEST)
+
+    def __init__(self, world: World):
+        side = world.view is View.SIDE
+        self.w = world.width
+        self.h = world.levels if side else world.depth
+        self.y0 = 0 if side else 1  # the first row's coordinate
+        blocked: set[tuple[int, int]] = set()
+        if side:
+            for cell, stack in world.stacks.items():
+                for tid in stack:
+                    t = world.things[tid]
+                    if physics.blocks_path(t, world):
+                        lv = world.level_of(tid)
+                        blocked.update((cell[0], lv + k) for k in range(t.height))
+        else:
+            blocked = {wl.cell for wl in world.walls if wl.side is None}
+        n = self.w * self.h
+        opened = bytearray(n * 4)
+        deltas = [d.delta for d in self.DIRS]
+        side_walls = [wl for wl in world.walls if wl.side is not None]
+        for i in range(n):
+            x, y = i % self.w + 1, i // self.w + self.y0
+            for k, (dx, dy) in enumerate(deltas):
+                nx, ny = x + dx, y + dy
+                if 1 <= nx <= self.w and self.y0 <= ny < self.y0 + self.h and (nx, ny) not in blocked:
+                    opened[i * 4 + k] = 1
+        # A wall on a cell side closes the step across it both ways. Walls are
+        # kept in normal form (on the east or north side, see model.Wall).
+        for wl in side_walls:
+            (x, y), k = wl.cell, _DIR_INDEX[wl.side]
+            dx, dy = deltas[k]
+            for (cx, cy), kk in (((x, y), k), ((x + dx, y + dy), (k + 2) % 4)):
+                if 1 <= cx <= self.w and self.y0 <= cy < self.y0 + self.h:
+                    opened[self.index(cx, cy) * 4 + kk] = 0
+        self.open = opened
+        self.step = [self.w, 1, -self.w, -1]  # the index change of a step north, east, south, west
+
+    def index(self, x: int, y: int) -> int:
+        return (y - self.y0) * self.w + (x - 1)
 
 
 _DELTA = {h: h.delta for h in Heading}
+_LEFT = (3, 0, 1, 2)
+_RIGHT = (1, 2, 3, 0)
 
 
 def path(world: World, goal_cell: Cell, goal_level: int | None, deadline: _Deadline | None = None,
          facing: Heading | None = None) -> list[Action]:
-    """The fewest primitives that bring the robot to goal_cell (and, in a side
-    view, goal_level). Raises NoPlan when walls or things make it unreachable."""
+    """The fewest primitives (moves and turns) that bring the robot to
+    goal_cell (and, in a side view, goal_level). One breadth-first search
+    backwards from the goal over (place, heading) gives every state's exact
+    distance; the path then follows the distances down from the robot's
+    state. Linear in the size of the world, whatever its walls. Raises
+    NoPlan when walls or things make the goal unreachable."""
     r = world.robot
     side = world.view is View.SIDE
     sx, sy = (r.cell[0], r.level) if side else r.cell
     gx, gy = (goal_cell[0], goal_level if goal_level is not None else r.level) if side else goal_cell
-    start = (sx, sy, r.facing)
     if (sx, sy) == (gx, gy) and (facing is None or facing == r.facing):
         return []
-    ok = _mover(world)
-
-    def h(x: int, y: int, hd: Heading) -> int:
-        dx, dy = gx - x, gy - y
-        turns = 0
-        if dx and dy:
-            turns = 1
-        elif dx or dy:
-            want = (1 if dx > 0 else -1 if dx < 0 else 0, 1 if dy > 0 else -1 if dy < 0 else 0)
-            d = _DELTA[hd]
-            turns = 0 if d == want else (2 if d == (-want[0], -want[1]) else 1)
-        return abs(dx) + abs(dy) + turns
-
-    counter = itertools.count()
-    frontier = [(h(*start), 0, next(counter), start)]
-    came: dict = {start: None}
-    cost = {start: 0}
-    n = 0
-    while frontier:
-        _, g, _, state = heapq.heappop(frontier)
-        if g > cost.get(state, 1 << 30):
-            continue
-        x, y, hd = state
-        if (x, y) == (gx, gy) and (facing is None or hd == facing):
-            return _unwind(came, state)
-        n += 1
-        if deadline and n % 4096 == 0:
-            deadline.check()
-        dx, dy = _DELTA[hd]
-        nxt = []
-        if ok(x, y, x + dx, y + dy):
-            nxt.append(((x + dx, y + dy, hd), A.MOVE))
-        nxt.append(((x, y, hd.left), A.TURN_LEFT))
-        nxt.append(((x, y, hd.right), A.TURN_RIGHT))
-        for s2, act in nxt:
-            g2 = g + 1
-            if g2 < cost.get(s2, 1 << 30):
-                cost[s2] = g2
-                came[s2] = (state, act)
-                heapq.heappush(frontier, (g2 + h(*s2), g2, next(counter), s2))
+    grid = world.memo.get("grid")
+    if grid is None:
+        grid = world.memo["grid"] = _Grid(world)
     where = world.display(goal_cell, goal_level or 0)
-    raise NoPlan(f"I can't get to ({where[0]}, {where[1]}): the way there is blocked.")
-
-
-def _unwind(came: dict, state) -> list[Action]:
-    out = []
-    while came[state] is not None:
-        state, act = came[state]
+    blocked = NoPlan(f"I can't get to ({where[0]}, {where[1]}): the way there is blocked.")
+    if not (1 <= gx <= grid.w and grid.y0 <= gy < grid.y0 + grid.h):
+        raise blocked
+    goal, start = grid.index(gx, gy), grid.index(sx, sy)
+    s0 = start * 4 + _DIR_INDEX[r.facing]
+    dist = _state_distances(grid, goal, _DIR_INDEX[facing] if facing is not None else -1, s0, deadline)
+    if dist[s0] >= _INF:
+        raise blocked
+    opened, step = grid.open, grid.step
+    out: list[Action] = []
+    s = s0
+    while dist[s]:
+        i, k = divmod(s, 4)
+        d = dist[s] - 1
+        if opened[s] and dist[(i + step[k]) * 4 + k] == d:
+            s, act = (i + step[k]) * 4 + k, A.MOVE
+        elif dist[i * 4 + _LEFT[k]] == d:
+            s, act = i * 4 + _LEFT[k], A.TURN_LEFT
+        else:
+            s, act = i * 4 + _RIGHT[k], A.TURN_RIGHT
         out.append(act)
-    out.reverse()
     return out
+
+
+_INF = 1 << 30
+
+
+def _state_distances(grid: _Grid, goal: int, want: int, stop: int, deadline: _Deadline | None) -> list[int]:
+    """Primitives from every (place, heading) state to the goal (facing
+    `want`, or any way when want < 0), found backwards; it stops once the
+    robot's own state `stop` is reached, as nothing further is needed."""
+    n = grid.w * grid.h
+    dist = [_INF] * (n * 4)
+    q: deque[int] = deque()
+    for k in range(4):
+        if want < 0 or k == want:
+            dist[goal * 4 + k] = 0
+            q.append(goal * 4 + k)
+    opened, step = grid.open, grid.step
+    count = 0
+    while q:
+        s = q.popleft()
+        if s == stop:
+            break
+        d = dist[s] + 1
+        i, k = divmod(s, 4)
+        # who gets here in one primitive: a step from behind, or a turn on the spot
+        j = i - step[k]
+        if 0 <= j < n and opened[j * 4 + k]:
+            p = j * 4 + k
+            if dist[p] > d:
+                dist[p] = d
+                q.append(p)
+        for p in (i * 4 + _RIGHT[k], i * 4 + _LEFT[k]):  # turning left from right-of-k gives k
+            if dist[p] > d:
+                dist[p] = d
+                q.append(p)
+        count += 1
+        if deadline and count % 16384 == 0:
+            deadline.check()
+    return dist
 
 
 # ----- the planning state ------------------------------------------------------------

@@ -26,6 +26,7 @@ ROOT -> CLAIM                   : query
 
 # --- questions, answered from the world
 QUERY -> WHERE COP NP           : q_where
+QUERY -> WHERE NP COP           : q_where_embedded
 QUERY -> WHAT COP PPM           : q_what_rel
 QUERY -> WHAT COP NP            : q_what_is
 QUERY -> WHAT HOLD              : q_what_held
@@ -33,6 +34,7 @@ QUERY -> WHAT COP HOLD          : q_what_held
 QUERY -> WHAT COLORN COP NP     : q_color
 QUERY -> WHAT COP DET COLORN NP : q_color_of
 QUERY -> HOWMANY NOM COP THERE  : q_count
+QUERY -> HOWMANY NOM THERE COP  : q_count_embedded
 QUERY -> HOWMANY NOM            : q_count_bare
 QUERY -> HOWMANY NOM COP PPM    : q_count_rel
 QUERY -> HOWMANY NOM COP THERE PPM : q_count_there_rel

@@ -54,19 +54,24 @@ def _rules():
     from nltk.parse.chart import BottomUpPredictCombineRule, SingleEdgeFundamentalRule, TreeEdge
 
     first = first_sets()
+    initial = initial_only()
 
     class Predict(BottomUpPredictCombineRule):
         starts: list = []
+        initial_starts: set = {0}
 
         def apply(self, chart, grammar, edge):
             if edge.is_incomplete():
                 return
             end = edge.end()
             here = self.starts[end] if end < len(self.starts) else frozenset()
+            at_start = edge.start() in self.initial_starts
             for prod in grammar.productions(rhs=edge.lhs()):
                 rhs = prod.rhs()
                 if len(rhs) > 1 and not (first[rhs[1]] & here):
                     continue
+                if not at_start and prod.lhs() in initial:
+                    continue  # a question or a whole utterance only starts at the first word
                 new_edge = TreeEdge(edge.span(), prod.lhs(), rhs, 1)
                 if chart.insert(new_edge, (edge,)):
                     yield new_edge
@@ -93,6 +98,27 @@ def _rules():
                     yield new_edge
 
     return Predict(), Fundamental()
+
+
+@lru_cache(maxsize=1)
+def initial_only() -> frozenset:
+    """Symbols that can only begin at the first word (or right after an
+    opening "could you"): the start symbol and those found only at the left
+    edge of rules for such symbols (QUERY, CLAIM). Predicting them inside a
+    sentence is wasted work."""
+    grammar, _ = compiled()
+    out = {grammar.start()}
+    changed = True
+    while changed:
+        changed = False
+        for sym in {p.lhs() for p in grammar.productions()} - out:
+            uses = [(p, i) for p in grammar.productions() for i, r in enumerate(p.rhs()) if r == sym]
+            # at the left edge of an initial symbol, or right after its leading POLITE
+            if uses and all(p.lhs() in out and (i == 0 or (i == 1 and p.rhs()[0].symbol() == "POLITE"))
+                            for p, i in uses):
+                out.add(sym)
+                changed = True
+    return frozenset(out)
 
 
 @lru_cache(maxsize=1)
@@ -142,8 +168,10 @@ def build_chart(lat: Lattice):
         if chart.insert(edge, ()):
             agenda.append(edge)
     rules = _rules()
+    initial_starts = {0} | {j for (i, j, cat) in lexical if i == 0 and cat == "POLITE"}
     for r in rules:
         r.starts = starts
+        r.initial_starts = initial_starts
     agenda.reverse()
     while agenda:
         edge = agenda.pop()

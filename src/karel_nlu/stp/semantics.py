@@ -691,6 +691,15 @@ class QueryActions:
         return _q("where", "be", np)
 
     @staticmethod
+    def q_where_embedded(w, np: Entity, cop):
+        """"(tell me) where the red block is"."""
+        return _q("where", "be", np)
+
+    @staticmethod
+    def q_count_embedded(h, nom: Entity, there, cop):
+        return _q("count", "exist", nom.with_(det="all"))
+
+    @staticmethod
     def q_what_rel(w, cop, rel):
         g = _rel_goal(rel)
         return None if g is None else _q("what", "be", Entity("thing", ""), g)
