@@ -10,18 +10,20 @@ cheapest readings win; ties stay, for the world to decide.
 from __future__ import annotations
 
 import itertools
+import time
 import weakref
 from dataclasses import dataclass, field, replace
 
 from karel_nlu.errors import KarelError
 from karel_nlu.stp.lexicon import Lexicon, lexicon
-from karel_nlu.stp.parser import Alt, Forest, build_chart
+from karel_nlu.stp.parser import Alt, Forest, TooTangled, build_chart
 from karel_nlu.stp.predicate import Entity, Predicate, Relation
 from karel_nlu.stp.semantics import Actions, Sequence, leaf
 from karel_nlu.stp.tokens import InputError, Lattice, UnknownWord, Word, lattice, speller, words
 
 MAX_READINGS = 40
 MAX_SKIPS = 2
+SKIP_SECONDS = 0.2  # the most spent trying sentences with words left out
 
 
 class NotUnderstood(KarelError):
@@ -69,10 +71,13 @@ def _actions(lex: Lexicon) -> dict:
     return table
 
 
-def _parse(lat: Lattice, lex: Lexicon) -> list[Alt]:
+def _parse(lat: Lattice, lex: Lexicon, keep: list | None = None) -> list[Alt]:
+    """The readings of a lattice; `keep` receives the chart, for explaining a failure."""
     if not lat.words:
         return []
     chart, lexical, roots = build_chart(lat)
+    if keep is not None:
+        keep.append(chart)
     if not roots:
         return []
     forest = Forest(chart, lexical, _actions(lex), leaf)
@@ -112,18 +117,23 @@ def convert(text: str, lex: Lexicon | None = None) -> Conversion:
         return Conversion(text, shown, ignored=lat.ignored,
                           error=InputError("There is no instruction there, only words I ignore"
                                            + (f" ({', '.join(lat.ignored)})." if lat.ignored else ".")))
-    readings = _readings(_parse(lat, lex), (), 0)
+    charts: list = []
+    try:
+        readings = _readings(_parse(lat, lex, charts), (), 0)
+    except TooTangled as exc:
+        return Conversion(text, shown, ignored=lat.ignored, error=exc)
     skips = 0
+    deadline = time.perf_counter() + SKIP_SECONDS
     while not readings and skips < MAX_SKIPS and len(lat.words) > 2:
         skips += 1
-        readings = _skipping(lat.words, skips, lex)
+        readings = _skipping(lat.words, skips, lex, deadline)
     if not readings:
         if lat.corrections:
             # The near words did not fit anywhere: the word is unknown, not misspelt.
             typed = lat.corrections[0][0]
             near = [c for t, c in lat.corrections if t == typed]
             return Conversion(text, shown, ignored=lat.ignored, error=UnknownWord(typed, near, True))
-        return Conversion(text, shown, ignored=lat.ignored, error=_why_not(lat, lex))
+        return Conversion(text, shown, ignored=lat.ignored, error=_why_not(lat, charts[0]))
     readings = _dedupe(readings)[:MAX_READINGS]
     return Conversion(text, shown, tuple(readings), lat.ignored)
 
@@ -132,18 +142,42 @@ def _punctuation(word: str, lex: Lexicon) -> bool:
     return all(not ch.isalnum() for ch in word) and word != "#num"
 
 
-def _skipping(kept: tuple[Word, ...], n: int, lex: Lexicon) -> list[Reading]:
-    """Readings with n words left out (each costs 1): the budget's last resort."""
+def _skip_order(kept: tuple[Word, ...], lex: Lexicon) -> list[int]:
+    """Which words to try leaving out first: a word typed twice ("the the"),
+    then small function words, then the rest."""
+    small = {"DET", "P", "CONJ", "TO", "FROM", "REL", "COP", "PART", "PRT", "OF", "POLITE"}
+
+    def rank(i: int) -> tuple[int, int]:
+        w = kept[i].text
+        if (i and kept[i - 1].text == w) or (i + 1 < len(kept) and kept[i + 1].text == w):
+            return (0, i)
+        if any(s.cat in small for s in lex.lookup(w)):
+            return (1, i)
+        return (2, i)
+
+    return sorted(range(len(kept)), key=rank)
+
+
+def _skipping(kept: tuple[Word, ...], n: int, lex: Lexicon, deadline: float) -> list[Reading]:
+    """Readings with n words left out (each costs 1): the budget's last
+    resort, within a time budget so that a long sentence that almost parses
+    is refused quickly."""
     out: list[Reading] = []
     if n > 1 and len(kept) > 14:
         return out  # pairs of skips in a long sentence cost more than they find
-    for drop in itertools.combinations(range(len(kept)), n):
+    order = _skip_order(kept, lex)
+    for drop in itertools.combinations(order, n):
+        if time.perf_counter() > deadline:
+            break
         rest = [w for i, w in enumerate(kept) if i not in drop]
         lat = lattice(rest, lex)
         if lat.unknown or not lat.words:
             continue
         skipped = tuple(kept[i].text for i in drop)
-        out.extend(_readings(_parse(lat, lex), skipped, n))
+        try:
+            out.extend(_readings(_parse(lat, lex), skipped, n))
+        except TooTangled:
+            break
     return sorted(out, key=lambda r: r.cost)
 
 
@@ -155,15 +189,14 @@ def _dedupe(readings: list[Reading]) -> list[Reading]:
     return list(seen.values())
 
 
-def _why_not(lat: Lattice, lex: Lexicon) -> NotUnderstood:
-    """Say which part made sense, so the person knows what to rephrase."""
+def _why_not(lat: Lattice, chart) -> NotUnderstood:
+    """Say which part made sense, so the person knows what to rephrase: the
+    longest start of the sentence that the chart holds as a whole utterance."""
+    from karel_nlu.stp.grammar import START
+
     text = " ".join(w.text if w.value is None else str(w.value) for w in lat.words)
-    best_prefix = 0
-    for j in range(len(lat.words) - 1, 0, -1):
-        sub = lattice(list(lat.words[:j]), lex)
-        if _parse(sub, lex):
-            best_prefix = j
-            break
+    ends = [e.end() for e in chart.select(start=0, is_complete=True) if e.lhs().symbol() in (START, "CMDS")]
+    best_prefix = max((j for j in ends if j < len(lat.words)), default=0)
     if best_prefix:
         head = " ".join(w.text for w in lat.words[:best_prefix])
         rest = " ".join(w.text for w in lat.words[best_prefix:])

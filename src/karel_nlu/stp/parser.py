@@ -13,15 +13,27 @@ costs what its chart costs.
 from __future__ import annotations
 
 import itertools
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
+from karel_nlu.errors import KarelError
 from karel_nlu.stp.grammar import START, compiled
 from karel_nlu.stp.tokens import Edge, Lattice
 
 PER_EDGE = 24  # meanings kept per chart edge (cheapest first)
+PER_EDGE_WORK = 3000  # combinations of the parts' meanings tried per edge, at most
+PARSE_SECONDS = 1.0  # past this, a sentence is too tangled: see TooTangled
+
+
+class TooTangled(KarelError):
+    kind = "ungrammatical"
+
+    def __init__(self):
+        super().__init__("That sentence has too many ways to be read for me to work through: "
+                         "please say it in shorter sentences.")
 
 
 @dataclass(frozen=True)
@@ -173,7 +185,12 @@ def build_chart(lat: Lattice):
         r.starts = starts
         r.initial_starts = initial_starts
     agenda.reverse()
+    deadline = time.perf_counter() + PARSE_SECONDS
+    done = 0
     while agenda:
+        done += 1
+        if done % 2048 == 0 and time.perf_counter() > deadline:
+            raise TooTangled()
         edge = agenda.pop()
         for rule in rules:
             agenda.extend(rule.apply(chart, grammar, edge))
@@ -188,13 +205,15 @@ def _lhs(edge) -> str:
 class Forest:
     """Meanings of chart edges, computed on demand with the semantic actions."""
 
-    def __init__(self, chart, lexical: dict, actions: dict[str, Callable], leaf: Callable):
+    def __init__(self, chart, lexical: dict, actions: dict[str, Callable], leaf: Callable,
+                 deadline: float | None = None):
         self.chart = chart
         self.lexical = lexical
         self.actions = actions
         self.leaf = leaf
         self.rules = compiled()[1]
         self.memo: dict[Any, list[Alt]] = {}
+        self.deadline = deadline if deadline is not None else time.perf_counter() + PARSE_SECONDS
 
     def values(self, edge) -> list[Alt]:
         key = edge
@@ -213,10 +232,16 @@ class Forest:
         else:
             rule = self.rules[(lhs, tuple(s.symbol() for s in edge.rhs()))]
             act = self.actions[rule.action]
+            work = 0
+            if time.perf_counter() > self.deadline:
+                raise TooTangled()
             for cpl in self.chart.child_pointer_lists(edge):
                 kids = [self.values(c) for c in cpl]
                 if any(not k for k in kids):
                     continue
+                if work > PER_EDGE_WORK:
+                    break  # the cheapest ways are in; the rest cannot matter
+                work += _product_size(kids)
                 for combo in itertools.product(*kids):
                     result = act(*[a.value for a in combo])
                     if result is None:
@@ -230,6 +255,13 @@ class Forest:
         out = _best(out, PER_EDGE)
         self.memo[key] = out
         return out
+
+
+def _product_size(kids: list[list[Alt]]) -> int:
+    n = 1
+    for k in kids:
+        n *= len(k)
+    return n
 
 
 def _best(alts: list[Alt], k: int) -> list[Alt]:

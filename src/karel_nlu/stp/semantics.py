@@ -418,6 +418,8 @@ class Actions:
             return _apply_mods(g, replace(mods, colors=(), size=None))
         if a.kind in ("region", "cell") and b.kind in ("region", "cell"):
             return _apply_mods(b.with_(positions=()), mods)
+        if a.kind == "group" and b.kind == "group":
+            return _apply_mods(b, mods)  # "the red and grey combination tower"
         return None
 
     @staticmethod
