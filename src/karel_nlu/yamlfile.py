@@ -10,11 +10,10 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from karel_nlu.errors import FileError
 
-_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+# PyYAML is imported only when a file is read: Map and Seq come back from
+# the start-up cache without it (see cache.py), and `karel` starts faster.
 
 
 class Map(dict):
@@ -47,7 +46,9 @@ def line_of(value: Any, default: int = 0) -> int:
     return getattr(value, "line", default) or default
 
 
-def _convert(node: yaml.Node, path: str, scalars: yaml.SafeLoader) -> Any:
+def _convert(node, path: str, scalars) -> Any:
+    import yaml
+
     line = node.start_mark.line + 1
     if isinstance(node, yaml.MappingNode):
         out = Map()
@@ -79,8 +80,11 @@ def _convert(node: yaml.Node, path: str, scalars: yaml.SafeLoader) -> Any:
 
 
 def loads(text: str, path: str = "<string>") -> Any:
+    import yaml
+
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     try:
-        node = yaml.compose(text, Loader=_Loader)
+        node = yaml.compose(text, Loader=loader)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark else None
