@@ -9,9 +9,9 @@ key. A cache that cannot be read or written is simply not used.
 
 from __future__ import annotations
 
-import hashlib
 import os
 import pickle
+import zlib
 from pathlib import Path
 from typing import Any, Callable
 
@@ -27,13 +27,15 @@ def cache_dir() -> Path:
 
 
 def signature(directory: Path, *extra: str) -> str:
-    h = hashlib.sha1(__version__.encode())
+    # crc32 rather than a cryptographic hash: hashlib would cost start-up
+    # time, and a cache key needs no more than to change with the files.
+    parts = [__version__, str(directory)]
     for p in sorted(directory.glob("*.yaml")):
         st = p.stat()
-        h.update(f"{p.name}:{st.st_size}:{st.st_mtime_ns};".encode())
-    for e in extra:
-        h.update(e.encode())
-    return h.hexdigest()[:16]
+        parts.append(f"{p.name}:{st.st_size}:{st.st_mtime_ns}")
+    parts.extend(extra)
+    text = ";".join(parts).encode()
+    return f"{zlib.crc32(text):08x}{zlib.adler32(text):08x}"
 
 
 def cached(name: str, key: str, build: Callable[[], Any]) -> Any:

@@ -7,7 +7,6 @@ from __future__ import annotations
 import json
 import sys
 
-from karel_nlu import jsonout
 from karel_nlu.stp.convert import Conversion, convert
 from karel_nlu.stp.lexicon import describe, lexicon
 
@@ -21,6 +20,8 @@ def _leaves(alt) -> list[tuple[str, str]]:
 
 
 def conversion_json(conv: Conversion) -> dict:
+    from karel_nlu import jsonout
+
     best = conv.best
     return {
         "input": conv.text,
@@ -69,7 +70,8 @@ def show_parse(sentence: str, as_json: bool = False, parser: str = "nltk") -> in
         print(f"Ignored: {', '.join(conv.ignored)}")
     if best.alt is not None:
         print("Parse tree:")
-        best.alt.tree().pretty_print(unicodelines=sys.stdout.encoding.lower().startswith("utf"))
+        encoding = (getattr(sys.stdout, "encoding", None) or "").lower()
+        best.alt.tree().pretty_print(unicodelines=encoding.startswith("utf"))
     for p in best.predicates:
         if p.question:
             print(f"This is a question ({p.question}).")
