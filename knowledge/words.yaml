@@ -94,7 +94,7 @@ pronouns:
 relative: [that, which, who, "that is", "which is", "that are", "which are", "who is",
            "which has been", "that has been", "which was", "that was", "which is currently", "that is currently"]
 copula: [is, are, was, were, be, been, being, am]
-participles: [placed, sitting, standing, located, lying, resting, positioned, kept, sat, situated, found,
+participles: [placed, sitting, standing, located, lying, resting, positioned, kept, sat, situated, found, supported,
               laying, sits, stands, lies, rests, stacked, piled, perched, built, staying, remaining, waiting]
 # Verbs people use to speak of what the robot holds.
 holding: [holding, "are holding", "you are holding", "you hold", "in your hand", "are you holding",
@@ -116,7 +116,10 @@ have: [have, has, had, own, owns, possess, possesses, "have got", "has got", car
 there: [there]
 negation: [not, no, "not in", never]
 colour nouns: [colour, color, "colour of", "color of", shade]
-support: [support, "hold up", bear, carry, "stand on", "sit on", "rest on", "be on", "go on"]
+support: [support, "hold up", bear, carry, "stand on", "sit on", "rest on", "be on", "go on", supports,
+          "holds up", bears]
+contain: [contain, contains, "have in it", "has in it", "hold inside", "holds inside", "have inside",
+          "has inside"]
 owner: {speaker: [mine, "my own", "for me"], robot: [yours, "your own"]}
 
 # Ways of asking politely, and words that add nothing to an instruction.

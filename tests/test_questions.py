@@ -66,3 +66,21 @@ def test_an_answer_names_the_things_it_means() -> None:
 def test_a_question_about_an_ambiguous_thing_asks_back() -> None:
     r = Session(world("blocks.yaml"), learn=False).handle("where is the blue block?")
     assert r.status == "clarify" and r.message.startswith("Which blue block do you mean")
+
+
+@pytest.mark.parametrize("question, words", [
+    ("what does the box contain?", "The blue pyramid and the blue block."),
+    ("what supports the red pyramid?", "The large green block."),
+    ("what is the red pyramid supported by?", "The large green block."),
+    ("could you tell me where the red pyramid is?", "On the large green block, at (6, 3)."),
+])
+def test_more_ways_of_asking(question, words) -> None:
+    r = Session(world("shrdlu.yaml"), learn=False).handle(question)
+    assert r.status == "answer" and r.message == words, r.message
+
+
+def test_taking_one_thing_out_of_a_box_takes_that_thing() -> None:
+    s = Session(world("shrdlu.yaml"), learn=False)
+    assert s.handle("pick up the blue pyramid").status == "done"
+    assert s.world.robot.holding == "blue_pyramid"
+    assert s.world.inside("box") == ("blue_small",)

@@ -62,9 +62,12 @@ def _with_relation(e: Entity, goal, negated: bool = False) -> Entity:
 def _list(world: World, ids: list) -> str:
     """"the blue pyramid and the blue block": each named as briefly as tells
     it from the others listed, with its place only when words cannot."""
-    names = [describe(world, i, among=ids) for i in ids]
-    if len(set(names)) < len(names):
-        names = distinguish(world, ids)
+    if len(ids) == 1:
+        names = [describe(world, ids[0])]  # one thing: the words that pick it out in the world
+    else:
+        names = [describe(world, i, among=ids) for i in ids]
+        if len(set(names)) < len(names):
+            names = distinguish(world, ids)
     if not names:
         return "nothing"
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]

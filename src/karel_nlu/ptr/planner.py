@@ -297,9 +297,9 @@ class _Planner:
         inside = box is not None
         acts = self.go_to_column(cell)
         if countable:
-            acts = acts + [Action("pick", t.type, inside=inside)]
+            acts = acts + [Action("pick", t.type, inside=inside, thing=tid if inside else None)]
         else:
-            acts = acts + [Action("grab", inside=inside)]
+            acts = acts + [Action("grab", inside=inside, thing=tid if inside else None)]
         self.run(acts, f"picked up {name}" if countable else f"took {name}", moved=(tid,), kind="take")
 
     def place_held(self, target: Target) -> None:

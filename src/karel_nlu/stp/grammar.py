@@ -28,6 +28,9 @@ ROOT -> CLAIM                   : query
 QUERY -> WHERE COP NP           : q_where
 QUERY -> WHERE NP COP           : q_where_embedded
 QUERY -> WHAT COP PPM           : q_what_rel
+QUERY -> WHAT AUX NP CONTAIN    : q_what_contains
+QUERY -> WHAT SUPPORT NP        : q_what_supports
+QUERY -> WHAT COP NP PART P     : q_what_under
 QUERY -> WHAT COP NP            : q_what_is
 QUERY -> WHAT HOLD              : q_what_held
 QUERY -> WHAT COP HOLD          : q_what_held

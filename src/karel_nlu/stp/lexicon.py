@@ -17,7 +17,7 @@ Grammar categories:
   POLITE          CONJ                 LP RP parentheses
   OF "of"         CLEAR nothing on top
   WHERE WHAT WHICH HOWMANY WHY question words; AUX do/can; HAVE have/own;
-  THERE; NOT; COLORN "colour"; SUPPORT "support"; OWNER mine/yours
+  THERE; NOT; COLORN "colour"; SUPPORT "support"; CONTAIN "contain"; OWNER mine/yours
 """
 
 from __future__ import annotations
@@ -342,7 +342,7 @@ def _add_function_words(lex: Lexicon, kb: KnowledgeBase) -> None:
         for w in _words(c, words, qs.key_line(key), f"'questions: {key}'"):
             lex.add(w, Sense(cats[key], key))
     for section, cat in (("auxiliaries", "AUX"), ("have", "HAVE"), ("there", "THERE"), ("negation", "NOT"),
-                         ("colour nouns", "COLORN"), ("support", "SUPPORT")):
+                         ("colour nouns", "COLORN"), ("support", "SUPPORT"), ("contain", "CONTAIN")):
         _simple_list(lex, kb, section, cat)
     _keyed_lists(lex, kb, "owner", "OWNER")
     data, c = _section(kb, "fillers")

@@ -707,6 +707,24 @@ class QueryActions:
         return None if g is None else _q("what", "be", Entity("thing", ""), g)
 
     @staticmethod
+    def q_what_contains(w, aux, np: Entity, contain):
+        """"what does the box contain?": what is in it."""
+        return _q("what", "be", Entity("thing", ""), Predicate("in", goal=np, word="in"))
+
+    @staticmethod
+    def q_what_supports(w, sup, np: Entity):
+        """"what supports the pyramid?": what it rests on."""
+        return _q("what", "be", Entity("thing", ""), Predicate("below", goal=np, word="under")) \
+            if sup.text in ("supports", "holds up", "bears") else None
+
+    @staticmethod
+    def q_what_under(w, cop, np: Entity, part, p: Lex):
+        """"what is the pyramid supported by?" / "sitting on?"."""
+        if part.text not in ("supported", "sitting", "standing", "resting", "lying", "placed", "sat"):
+            return None
+        return _q("what", "be", Entity("thing", ""), Predicate("below", goal=np, word="under"))
+
+    @staticmethod
     def q_what_is(w, cop, np: Entity):
         if np.pronoun or np.kind == "thing":
             return None

@@ -30,6 +30,7 @@ class Action:
     op: str
     item: str | None = None
     inside: bool = False
+    thing: str | None = None  # reaching inside a container: which of the things in it
 
     def __post_init__(self) -> None:
         if self.op not in OPS:
@@ -38,7 +39,7 @@ class Action:
     def __str__(self) -> str:
         arg = self.item or ""
         if self.inside:
-            arg = (arg + " " if arg else "") + "inside"
+            arg = (arg + " " if arg else "") + (f"{self.thing} inside" if self.thing else "inside")
         return f"{self.op}({arg})" if arg else self.op
 
 
@@ -159,9 +160,11 @@ def _taking(world: World, action: Action, countable: bool) -> tuple[World, str]:
         if top is None or not physics.is_container(world.things[top]) or not world.inside(top):
             raise ActionError(world, action, "there is nothing inside a container here")
         inside = world.inside(top)
-        # countable items are taken by kind; otherwise the last one put in
+        # the thing asked for; else countable items by kind, or the last one put in
         candidates = list(inside)
-        if countable:
+        if action.thing is not None:
+            candidates = [t for t in inside if t == action.thing]
+        elif countable:
             candidates = [t for t in inside if world.things[t].type == action.item]
         if not candidates:
             raise ActionError(world, action, f"there is no {action.item or 'thing'} inside the "
