@@ -49,7 +49,9 @@ verbs:
   move: {words: [move, shift, slide, push, transfer, relocate, displace, "move over"], base: [move],
          frame: [object goal, goal, object], forms: [moved, moving]}
   close: {words: [close, shut], base: [close], frame: [none, object]}
-  rotate: {words: [rotate, turn, spin, "turn around", "spin around", "rotate around"], base: [rotate],
+  turn around: {words: ["turn around", "spin around", "rotate around", "turn round", "about face", "turn back"],
+                base: [rotate], frame: [none], goal: back}
+  rotate: {words: [rotate, turn, spin], base: [rotate],
            frame: [goal, none], forms: [turned]}
   appear: {words: [appear], base: [appear], frame: [goal]}
   go: {words: [go, walk, travel, drive, head, fly, proceed, come, roll], base: [move],

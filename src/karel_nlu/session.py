@@ -385,7 +385,13 @@ def _outside(out: Outcome) -> bool:
     return True
 
 
+_GREETINGS = ("hello", "hi", "hey", "good morning", "good afternoon", "good evening", "greetings")
+
+
 def _outside_reason(out: Outcome) -> str:
+    words = out.conversion.words if out.conversion else ()
+    if words and " ".join(words).startswith(_GREETINGS):
+        return "Hello!"
     if out.error is not None and out.error.kind == "unknown_word":
         return f"I don't know the word '{out.error.word}', and I think that is outside my world."
     return "I can't do that."

@@ -138,7 +138,7 @@ def _try(reading: Reading, world: World, memory: Memory, lex: Lexicon, ask: bool
             if tid not in w.things:
                 mem = mem.forget(tid)
         att.guesses.extend(ctx.guesses)
-    att.world, att.memory = w, mem
+    att.world, att.memory = w, mem.turn(mentioned + [m for d in att.done for m in d.intent.mentions])
     return att
 
 
@@ -272,7 +272,7 @@ def _ask(conv: Conversion, world: World, memory: Memory, lex: Lexicon, trace: li
             first = first or exc
             continue
         trace.extend(_reading_trace(r, lex))
-        mem = memory.mention(a.things[:1] if len(a.things) == 1 else a.things)
+        mem = memory.mention(a.things[:1] if len(a.things) == 1 else a.things).turn(a.things)
         return Outcome("answer", a.message, world, mem, conv, r, trace=trace, answer=a, guesses=ctx.guesses)
     err = first or KarelError("I don't know how to answer that.")
     return Outcome("error", err.message, world, memory, conv, conv.best, trace=trace, error=err)

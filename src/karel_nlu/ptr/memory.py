@@ -16,6 +16,7 @@ class Memory:
     kind: str | None = None  # the last kind of thing named ("the yellow one")
     colors: tuple[str, ...] = ()  # and its colours ("the small red block ... the large one")
     mentioned: tuple[str, ...] = field(default=())  # in order, most recent last
+    last_turn: tuple[str, ...] = ()  # what the last instruction or question spoke of
 
     def mention(self, ids: tuple[str, ...] | list[str], kind: str | None = None,
                 colors: tuple[str, ...] | None = None) -> Memory:
@@ -27,6 +28,10 @@ class Memory:
         mentioned = tuple(m for m in self.mentioned if m not in ids) + ids
         return replace(self, it=it, them=them, kind=kind or self.kind,
                        colors=self.colors if colors is None else colors, mentioned=mentioned[-20:])
+
+    def turn(self, ids) -> Memory:
+        """Close a turn: what it spoke of is what 'it' competes with next."""
+        return replace(self, last_turn=tuple(dict.fromkeys(ids)))
 
     def forget(self, tid: str) -> Memory:
         """A thing that is gone (a diamond back in the bag) cannot be 'it'."""

@@ -407,8 +407,12 @@ class _Planner:
         elif isinstance(lit, Created):
             self.put_item(lit.item, lit.target)
         elif isinstance(lit, RobotAt):
-            self.run(path(self.world, lit.cell, lit.level, self.deadline), f"went to {self.cell_text(lit.cell)}",
-                     kind="travel")
+            if lit.level is not None and w.view is View.SIDE:
+                x, y = w.display(lit.cell, lit.level)
+                where = f"({x}, {y})"
+            else:
+                where = self.cell_text(lit.cell)
+            self.run(path(self.world, lit.cell, lit.level, self.deadline), f"went to {where}", kind="travel")
         elif isinstance(lit, Facing):
             self.run(_turns(w.robot.facing, lit), f"turned to face {_facing_text(w.robot.facing, lit)}",
                      kind="turn")

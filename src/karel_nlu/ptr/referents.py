@@ -232,8 +232,11 @@ def _pronoun(e: Entity, ctx: Context) -> list[Referent]:
     if it in ctx.mentioned:
         return [it]  # spoken of earlier in this very sentence: no guess
     if held is not None and held != it:
-        raise PronounChoice(e, [it, held], "")
-    others = [t for t in m.mentioned[-3:] if t in world.things and t != it]
+        from karel_nlu.ptr.describe import describe
+
+        raise PronounChoice(e, [it, held], f"By '{e.word or e.pronoun}', do you mean {describe(world, it)} "
+                                           f"or {describe(world, held)}, which I am holding?")
+    others = [t for t in m.last_turn if t in world.things and t != it]
     if others and it != held:
         from karel_nlu.ptr.describe import describe
 

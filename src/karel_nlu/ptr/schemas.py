@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from karel_nlu.errors import KarelError
 from karel_nlu.ptr import spatial
 from karel_nlu.ptr.goals import (
     Created,
@@ -198,8 +199,9 @@ def _supports(world: World, lm, mover: str | None) -> bool:
 
 def _direction(concept: str, mover: str | None, ctx: Context, n: int | None, travel: bool) -> list[Target]:
     world = ctx.world
-    if concept in ("up", "down") and world.view is View.TOP and (n or travel):
-        # On a map, "two squares up" is north, as the picture shows it.
+    if concept in ("up", "down") and (n or travel):
+        # "two squares up": north on a map, as the picture shows it; in a
+        # side view, north is up anyway.
         concept = "north" if concept == "up" else "south"
     if concept == "down":
         c = world.robot.cell if travel or mover is None or world.is_held(mover) else world.cell_of(mover)
@@ -218,6 +220,13 @@ def _direction(concept: str, mover: str | None, ctx: Context, n: int | None, tra
     if step is None:
         raise Impossible(f"I don't know which way '{concept}' is here.")
     k = n or 1
+    if world.view is View.SIDE and travel:
+        # Karel flies in the side view's plane: (x, level)
+        x, level = world.robot.cell[0] + step[0] * k, world.robot.level + step[1] * k
+        if not (1 <= x <= world.width and 0 <= level < world.levels):
+            raise Impossible("That would take me off the edge of the world.")
+        there = world.display((x, 1), level)
+        return [Target((x, 1), world.display(world.robot.cell, world.robot.level), there, level=level)]
     cell = (origin[0] + step[0] * k, origin[1] + step[1] * k)
     if not world.in_bounds(cell):
         raise Impossible("That would take it off the edge of the world.")
@@ -341,7 +350,7 @@ def _describes(e: Entity, tid: str, ctx: Context) -> bool:
 
     try:
         return tid in candidates(e.with_(det="a"), ctx)
-    except GroundingError:
+    except KarelError:
         return False
 
 
@@ -354,7 +363,7 @@ def _travel(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
     for t in ts:
         level = None
         if world.view is View.SIDE:
-            level = world.height_at(t.cell)
+            level = t.level if t.level is not None else world.height_at(t.cell)
         options.append((RobotAt(t.cell, level, t),))
     return Intent(Goal(tuple(options)), "travel")
 

@@ -60,6 +60,7 @@ class Target:
     into: str | None = None
     onto: str | None = None  # the thing it must rest on directly, if the concept says so
     indirect: bool = False  # "above" a covered thing: on top of what covers it
+    level: int | None = None  # for the robot itself in a side view: a place in the air
 
 
 # ----- positions ------------------------------------------------------------------
@@ -462,7 +463,7 @@ def direction_delta(world: World, concept: str) -> Cell | None:
         table.update({"front": (0, 1), "back": (0, -1), "north": (0, 1), "south": (0, -1)})
     else:
         toward = 1 if world.robot.facing.value == "east" else -1
-        table.update({"front": (toward, 0), "back": (-toward, 0)})
+        table.update({"front": (toward, 0), "back": (-toward, 0), "north": (0, 1), "south": (0, -1)})
     return table.get(concept)
 
 
@@ -496,6 +497,17 @@ def places(world: World, concept: str, lm: Landmark, mover: str | None, n: int |
             return [Target(c, ref, surface(world, c)) for c in around]
     if isinstance(lm, _Robot):
         c = world.robot.cell
+        turn = {"front": lambda h: h, "back": lambda h: h.opposite, "left": lambda h: h.left,
+                "right": lambda h: h.right}.get(concept)
+        if turn is not None and world.robot.kind == "karel":
+            # "behind you", "to your left": as Karel faces
+            dx, dy = turn(world.robot.facing).delta
+            if world.view is View.SIDE:
+                dy = 0
+            nc = (c[0] + dx * (n or 1), c[1] + dy * (n or 1))
+            return [Target(nc, ref, surface(world, nc))] if world.in_bounds(nc) else []
+        if concept in ("next to", "beside", "near"):
+            return [Target(nb, ref, surface(world, nb)) for nb in _neighbours(world, c)]
         return [Target(c, ref, surface(world, c))]
     c = cell_of(world, lm)
     if concept in ("left", "right", "front", "back", "north", "south", "east", "west"):
