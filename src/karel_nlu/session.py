@@ -377,7 +377,7 @@ def _outside(out: Outcome) -> bool:
         return False
     conv = out.conversion
     lex = lexicon()
-    world_cats = {"N", "COLOR", "P", "DIR", "NUM"}
+    world_cats = {"N", "COLOR", "P", "DIR", "NUM", "V"}
     people = {"speaker", "robot", "thing"}
     for w in (conv.words if conv else ()):
         if any(s.cat in world_cats and not (s.cat == "N" and s.value.kind in people) for s in lex.lookup(w)):

@@ -205,7 +205,8 @@ def _rank(att: _Attempt) -> tuple:
     return (att.reading.cost, *_simplicity(att))
 
 
-_ERROR_ORDER = {"ambiguous": 0, "impossible": 1, "no_plan": 2, "action": 3, "no_referent": 4, "incomplete": 5}
+_ERROR_ORDER = {"ambiguous": 0, "impossible": 1, "already": 1, "no_plan": 2, "action": 3, "no_referent": 4,
+                "incomplete": 5}
 
 
 def execute(text: str | Conversion, world: World, memory: Memory | None = None, *, ask: bool = True,
@@ -239,8 +240,14 @@ def execute(text: str | Conversion, world: World, memory: Memory | None = None, 
     if ask and isinstance(first.error, Ambiguous):
         return _clarify(conv, first, world, memory, trace)
     trace.extend(_reading_trace(first.reading, lex))
-    return Outcome("error", first.error.message, world, memory, conv, first.reading, trace=trace,
-                   error=first.error)
+    message = first.error.message
+    notes = [f"I read '{t}' as '{r}'" for t, r in first.reading.corrections]
+    if first.reading.skipped:
+        # say what was left out to get this far: the person may want to rephrase it
+        notes.append("I could not make sense of " + " and ".join(f"'{w}'" for w in first.reading.skipped))
+    if notes:
+        message += f" ({'; '.join(notes)}.)"
+    return Outcome("error", message, world, memory, conv, first.reading, trace=trace, error=first.error)
 
 
 def _ask(conv: Conversion, world: World, memory: Memory, lex: Lexicon, trace: list, choices: dict,

@@ -148,6 +148,8 @@ def targets(goal: Predicate | Entity | None, mover: str | None, ctx: Context, tr
         if isinstance(lm, Place) and lm.name == "the board" and concept in _DIRECTION_CONCEPTS:
             return _direction(concept, mover, ctx, n, travel)  # "three squares right of the board"
         if mover and concept in ("on", "above", "to") and _same_column(world, lm, mover):
+            if len(lm_g.options) == 1:
+                _own_column(world, lm, mover, concept)
             continue  # on top of its own stack is where it is
         if concept in ("below",):
             raise Impossible(f"I can't put something under {_name(world, lm)}: it would have to be lifted.")
@@ -188,6 +190,20 @@ def _same_column(world: World, lm, mover: str) -> bool:
     if isinstance(lm, (Place, type(ROBOT))) or world.is_held(mover):
         return False
     return spatial.cell_of(world, lm) == world.cell_of(mover) and mover in world.stack(world.cell_of(mover))
+
+
+class AlreadyTrue(Impossible):
+    kind = "already"
+
+
+def _own_column(world: World, lm, mover: str, concept: str) -> None:
+    """Why a thing cannot go on top of the stack it stands in: it is there
+    already, or the landmark stands on it."""
+    top = spatial.members(world, lm)[-1]
+    if world.below(mover) == top or (concept == "above" and world.level_of(mover) > world.level_of(top)):
+        raise AlreadyTrue(f"{_name(world, mover).capitalize()} is already on {_name(world, top)}.")
+    raise Impossible(f"I can't put {_name(world, mover)} on {_name(world, top)}: "
+                     f"{_name(world, top)} is on top of it.")
 
 
 def _supports(world: World, lm, mover: str | None) -> bool:
@@ -310,7 +326,13 @@ def _place(p: Predicate, obj: Entity | None, ctx: Context, keep: bool = False) -
 
 
 def _no_place(p: Predicate) -> str:
-    return f"I see no place that is {p.goal.text() if p.goal else 'there'}."
+    goal = p.goal
+    while isinstance(goal, Predicate) and goal.verb == "to" and isinstance(goal.goal, Predicate):
+        goal = goal.goal
+    if isinstance(goal, Predicate):
+        where = f"{goal.word or goal.verb} {goal.goal.text() if isinstance(goal.goal, Entity) else ''}".strip()
+        return f"I see no place {where} where it could go."
+    return "I see no place where it could go."
 
 
 def _keep(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
