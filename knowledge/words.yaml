@@ -74,6 +74,8 @@ positions:
 
 # "of", which joins a noun to another: "the corner of the board", "a stack of blocks".
 of: [of]
+# "with": "the block with the pyramid on it"; "align the claw with the ball".
+with: [with, "that has", "which has", "having"]
 
 # Words for a thing with nothing on top of it.
 clear: [clear, free, vacant, exposed, empty, uncovered, unoccupied, available, bare, "free standing"]

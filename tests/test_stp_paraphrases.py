@@ -147,8 +147,6 @@ GROUPS: list[list[str]] = [
 
 # Paraphrases the product does not yet read as their group's canonical form.
 XFAIL = {
-    "align the claw with the ball": "'with' alone is no relation word: ungrammatical after "
-                                    "'align the claw'; should be align(, claw, to(, , the ball))",
 }
 
 

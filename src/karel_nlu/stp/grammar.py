@@ -153,6 +153,7 @@ PPM -> P NP CONJ NP             : ppm_two
 PPM -> FROM NP                  : ppm_from
 PPM -> FROM PPM                 : ppm_from_ppm
 PPM -> PART PPM                 : second
+PPM -> WITH NP                  : ppm_with
 PPM -> MEAS P NP                : ppm_measure
 PPM -> DIR                      : ppm_dir 0.5
 RC -> REL PPM                   : second
@@ -169,6 +170,7 @@ RC -> REL COP MODS              : rc_mods
 GOAL -> PP                      : first
 GOAL -> NP                      : goal_here
 GOAL -> TO NP                   : goal_to_np
+GOAL -> WITH NP                 : goal_with
 GOAL -> TO PP                   : goal_to_pp
 GOAL -> DIR                     : goal_dir
 GOAL -> MEAS DIR                : goal_meas_dir

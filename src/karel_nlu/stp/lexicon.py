@@ -329,7 +329,7 @@ def _add_function_words(lex: Lexicon, kb: KnowledgeBase) -> None:
         lex.superlatives[name] = c.text(spec, "concept", name) or name
         for w in _words(c, spec.get("words"), spec.key_line("words"), f"'words' of superlative '{name}'"):
             lex.add(w, Sense("SUPER", name))
-    for section, cat in (("single", "SINGLE"), ("other", "OTHER"), ("of", "OF"), ("clear", "CLEAR"), ("relative", "REL"), ("copula", "COP"),
+    for section, cat in (("single", "SINGLE"), ("other", "OTHER"), ("of", "OF"), ("with", "WITH"), ("clear", "CLEAR"), ("relative", "REL"), ("copula", "COP"),
                          ("participles", "PART"), ("holding", "HOLD"), ("polite", "POLITE"),
                          ("conjunctions", "CONJ")):
         _simple_list(lex, kb, section, cat)

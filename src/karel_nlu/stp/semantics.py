@@ -164,6 +164,8 @@ class Actions:
             goal = Predicate(verb.goal) if verb.goal != "robot" else Predicate("to", goal=Entity("robot", "robot"))
         if obj is not None and obj.kind == "speaker":
             return None
+        if goal is not None and goal.word == "with" and "align" not in verb.base:
+            return None
         p = Predicate(verb=verb.predicate_verb, object=obj, goal=goal, base=verb.base, word=v.text)
         return [(p, extra)]
 
@@ -550,6 +552,21 @@ class Actions:
     def goal_here(np: Entity):
         """"put a diamond here": a place named by itself."""
         return Predicate("at", goal=np, word="") if np.kind == "here" else None
+
+    @staticmethod
+    def goal_with(w: Lex, np: Entity):
+        """"align the claw with the ball": only aligning takes "with" as its goal."""
+        return Predicate("to", goal=np, word="with")
+
+    @staticmethod
+    def ppm_with(w: Lex, np: Entity):
+        """"the block with the pyramid on it": the block under the pyramid."""
+        back = [r for r in np.relations if r.landmarks and isinstance(r.landmarks[0], Entity)
+                and r.landmarks[0].pronoun == "it"]
+        if not back or back[0].concept not in ("on", "above"):
+            return None
+        kept = tuple(r for r in np.relations if r is not back[0])
+        return Relation("below", (np.with_(relations=kept),), word="with")
 
     @staticmethod
     def goal_to_np(t: Lex, np: Entity):
