@@ -113,6 +113,7 @@ questions:
   which: [which, "which one of the", "which of the"]
   how many: ["how many", "what number of", "how much"]
   why: [why, "for what reason", "how come"]
+  when: [when, "at what point"]
 auxiliaries: [do, does, did, done, doing, can, could, will, would, may, might, should, "is it possible that"]
 have: [have, has, had, own, owns, possess, possesses, "have got", "has got", carry, carries]
 there: [there]

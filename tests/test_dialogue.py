@@ -105,6 +105,9 @@ def test_memory_of_what_happened() -> None:
     assert s.handle("have you picked up the red block?").message.startswith("Yes")
     assert s.handle("have you picked up the white block?").message.startswith("No")
     assert "haven't moved" in s.handle("why did you move the white block?").message
+    s.handle("why did you move the yellow pyramid?")
+    assert s.handle("why?").message == "Because you asked me to: 'pick up the red block'."
+    assert s.handle("when did you pick up the red block?").message == "When you said 'pick up the red block'."
     assert s.handle("undo that").status == "done"
     assert s.world.robot.holding is None
 

@@ -175,6 +175,7 @@ class DialogueState:
     ownership: Ownership = field(default_factory=Ownership)
     history: list = field(default_factory=list)  # Outcomes of instructions carried out, oldest first
     world_name: str = ""
+    last_why: tuple | None = None  # (step, instruction, depth) of the last "why" answered
 
     @property
     def names(self) -> dict[str, str]:

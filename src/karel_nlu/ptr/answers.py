@@ -395,11 +395,36 @@ def _why(p: Predicate, ctx: Context) -> Answer:
     found = _last_event(p, ctx)
     if found:
         step, said, hit = found
+        if ctx.dialogue is not None:
+            ctx.dialogue.last_why = (step, said, 0)  # for a following "why?"
         if step.reason:
             return Answer("text", step.reason, _cap(step.reason) + ".", hit)
         return Answer("text", said, f"Because you asked me to: '{said}'.", hit)
     verb = _PAST.get(p.verb, p.verb + "d")
     return Answer("no", False, f"I haven't {verb} {p.object.text()}, so there is no reason to give.", [])
+
+
+def _when(p: Predicate, ctx: Context) -> Answer:
+    found = _last_event(p, ctx)
+    if found:
+        step, said, hit = found
+        return Answer("text", said, f"When you said '{said}'.", hit)
+    return Answer("no", False, f"I have not {_PAST.get(p.verb, p.verb + 'd')} {p.object.text()}.", [])
+
+
+def _why_again(p: Predicate, ctx: Context) -> Answer:
+    """SHRDLU's "Why?" after "To clear the red block ...": the instruction
+    that the step served, and, asked again, that it was asked for."""
+    d = ctx.dialogue
+    last = getattr(d, "last_why", None) if d is not None else None
+    if last is None:
+        return Answer("text", None, "Why what? Ask me why I did something, like 'why did you move the "
+                                    "green block?'.", [])
+    step, said, level = last
+    if level == 0 and step.reason:
+        d.last_why = (step, said, 1)
+        return Answer("text", said, f"Because you asked me to: '{said}'.", list(step.moved))
+    return Answer("text", said, "Because you asked me to. That is all the reason I have.", [])
 
 
 def _own(p: Predicate, ctx: Context) -> Answer:
@@ -427,7 +452,7 @@ def _own_claim(p: Predicate, ctx: Context) -> Answer:
                   ids)
 
 
-_HANDLERS = {"what-did": _what_did, "did": _did, "why": _why, "own": _own, "own-claim": _own_claim,
+_HANDLERS = {"what-did": _what_did, "did": _did, "why": _why, "why-again": _why_again, "when": _when, "own": _own, "own-claim": _own_claim,
              "where": _where, "what": _what, "color": _color, "count": _count, "yes-no": _yes_no,
              "exists": _exists, "can": _can, "which": _which, "what-is": _what_is}
 

@@ -16,7 +16,7 @@ Grammar categories:
   REL relative    COP copula           PART participle HOLD "you are holding"
   POLITE          CONJ                 LP RP parentheses
   OF "of"         CLEAR nothing on top
-  WHERE WHAT WHICH HOWMANY WHY question words; AUX do/can; HAVE have/own;
+  WHERE WHAT WHICH HOWMANY WHY WHEN question words; AUX do/can; HAVE have/own;
   THERE; NOT; COLORN "colour"; SUPPORT "support"; CONTAIN "contain"; OWNER mine/yours
 """
 
@@ -335,7 +335,8 @@ def _add_function_words(lex: Lexicon, kb: KnowledgeBase) -> None:
         _simple_list(lex, kb, section, cat)
     data, c = _section(kb, "questions")
     qs = c.mapping(data, 1, "'questions'")
-    cats = {"where": "WHERE", "what": "WHAT", "which": "WHICH", "how many": "HOWMANY", "why": "WHY"}
+    cats = {"where": "WHERE", "what": "WHAT", "which": "WHICH", "how many": "HOWMANY", "why": "WHY",
+            "when": "WHEN"}
     for key, words in qs.items():
         if key not in cats:
             raise c.fail(qs.key_line(key), f"unknown question word kind '{key}' (known: {', '.join(cats)})")

@@ -854,6 +854,28 @@ class QueryActions:
         return QueryActions.q_why(w, aux, np, v, obj)
 
     @staticmethod
+    def q_why_bare(w):
+        """"Why?": the reason behind the last answer to a why-question."""
+        return _q("why-again", "do", subject=_ROBOT)
+
+    @staticmethod
+    def q_why_that(w, aux, np: Entity, do, pron: Lex):
+        """"Why did you do that?": the same."""
+        if np.kind != "robot" or do.text not in ("do", "done") or pron.value not in ("that", "it"):
+            return None
+        return _q("why-again", "do", subject=_ROBOT)
+
+    @staticmethod
+    def q_when(w, aux, np: Entity, v: Lex, obj: Entity):
+        if np.kind != "robot":
+            return None
+        return _q("when", v.value.predicate_verb, obj, subject=np)
+
+    @staticmethod
+    def q_when_prt(w, aux, np: Entity, v: Lex, prt: Lex, obj: Entity):
+        return QueryActions.q_when(w, aux, np, v, obj)
+
+    @staticmethod
     def q_own_rel(aux, np: Entity, have, obj: Entity, rel):
         g = _rel_goal(rel)
         if g is None or np.kind != "speaker":
