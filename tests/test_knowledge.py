@@ -144,7 +144,7 @@ REPLACED = [
     ("words.yaml", "ordinals", "ordinals:\n  first: [first]  # <-",
      "'first' is not a valid entry of 'ordinals'"),
     ("words.yaml", "questions", "questions:\n  whence: [whence]  # <-",
-     "unknown question word kind 'whence' (known: where, what, which, how many, why)"),
+     "unknown question word kind 'whence' (known: where, what, which, how many, why, when)"),
     ("spatial.yaml", "concepts", "concepts:\n  left: {landmarks: -1}  # <-",
      "'landmarks' must be a whole number >= 0, not -1"),
 ]
