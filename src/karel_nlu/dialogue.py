@@ -15,7 +15,6 @@ from karel_nlu import yamlfile
 from karel_nlu.errors import FileError, KarelError
 from karel_nlu.paths import user_dir
 from karel_nlu.stp.lexicon import Lexicon, Noun, Sense, lexicon, plural_forms, verb_forms
-from karel_nlu.stp.predicate import Entity
 
 KINDS_OF_STACK = ("stack", "tower", "pile", "heap", "column")
 
@@ -126,7 +125,6 @@ SYNONYM = re.compile(rf"^\s*(?:let\s+)?{_Q}([a-z][a-z -]*?){_Q}\s+(?:means?|is t
 NAME = re.compile(rf"^\s*(?:please\s+)?(?:call|name)\s+(.+?)\s+{_Q}([a-z][a-z0-9_-]*){_Q}\s*[.!]?\s*$", re.I)
 KIND = re.compile(r"^\s*(?:an?\s+)?([a-z]+)\s+is\s+(?:an?|the)\s+(" + "|".join(KINDS_OF_STACK)
                   + r")\s+of\s+(.+?)\s*[.!]?\s*$", re.I)
-OWN = re.compile(r"^\s*(.+?)\s+(?:is|are)\s+(mine|my own)\s*[.!]?\s*$", re.I)
 UNDO = re.compile(r"^\s*(?:please\s+)?(?:undo|take back|revert)(?:\s+(?:that|it|this|the last (?:thing|step|"
                   r"instruction|move|command)))?\s*[.!]?\s*$", re.I)
 
@@ -161,10 +159,6 @@ class Ownership:
 
     def of(self, owner: str) -> set[str]:
         return self.owned.get(owner, set())
-
-
-def entity_kind(e: Entity) -> str:
-    return e.kind
 
 
 @dataclass

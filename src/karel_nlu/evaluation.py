@@ -11,7 +11,6 @@ only to score: nothing that decides what to do sees it, annotation.txt
 from __future__ import annotations
 
 import json
-import os
 import re
 import statistics
 import time
@@ -206,6 +205,3 @@ def evaluate(directory: str, predictions: str | None = None, errors: str | None 
         write_errors(results, cmds, Path(errors))
     return results, text
 
-
-def default_jobs() -> int:
-    return max(1, min(2, os.cpu_count() or 1))

@@ -15,12 +15,12 @@ from typing import Any
 
 from karel_nlu.errors import KarelError
 from karel_nlu.ptr import spatial
-from karel_nlu.ptr.describe import describe, distinguish, where
+from karel_nlu.ptr.describe import describe, distinguish
 from karel_nlu.ptr.referents import Context, GroundingError, candidates, ground, kind_of
 from karel_nlu.ptr.spatial import ROBOT, Group, Place
 from karel_nlu.stp.predicate import Entity, Predicate, Relation
 from karel_nlu.world import physics
-from karel_nlu.world.model import Thing, View, World
+from karel_nlu.world.model import Thing, World
 
 
 @dataclass
@@ -307,7 +307,6 @@ def check(p: Predicate, ctx: Context) -> tuple[bool, str]:
                 ok = len(fit) == e.count
             return ok, f"{len(fit)} of {len(every)} fit."
         if kind_of(world, e) == "robot":
-            fit = _matching(rel_e, ctx)
             text, _ = place_of(world, ROBOT)
             r = _relation(p.goal)
             ok = _robot_at(world, r, ctx)
@@ -361,7 +360,7 @@ def _what_did(p: Predicate, ctx: Context) -> Answer:
     return Answer("text", said, f"{last.message} (You said: '{said}'.)", ids)
 
 
-def _past_match(p: Predicate, ctx: Context, step) -> bool:
+def _past_match(p: Predicate, step) -> bool:
     if p.verb in _TAKE_VERBS:
         return step.kind == "take"
     return step.kind in ("take", "place", "travel", "release")
@@ -374,7 +373,7 @@ def _last_event(p: Predicate, ctx: Context):
     wanted = {x for x in _matching(p.object.with_(det="a"), ctx) if isinstance(x, str)}
     for out, step in _events(ctx):
         hit = [m for m in step.moved if m in wanted]
-        if hit and _past_match(p, ctx, step):
+        if hit and _past_match(p, step):
             said = out.conversion.text.strip() if out.conversion else ""
             return step, said, hit
     return None
@@ -407,7 +406,7 @@ def _why(p: Predicate, ctx: Context) -> Answer:
 def _when(p: Predicate, ctx: Context) -> Answer:
     found = _last_event(p, ctx)
     if found:
-        step, said, hit = found
+        _, said, hit = found
         return Answer("text", said, f"When you said '{said}'.", hit)
     return Answer("no", False, f"I have not {_PAST.get(p.verb, p.verb + 'd')} {p.object.text()}.", [])
 
@@ -456,4 +455,3 @@ _HANDLERS = {"what-did": _what_did, "did": _did, "why": _why, "why-again": _why_
              "where": _where, "what": _what, "color": _color, "count": _count, "yes-no": _yes_no,
              "exists": _exists, "can": _can, "which": _which, "what-is": _what_is}
 
-_ = (View, where)

@@ -130,7 +130,6 @@ class _Grid:
         return (y - self.y0) * self.w + (x - 1)
 
 
-_DELTA = {h: h.delta for h in Heading}
 _LEFT = (3, 0, 1, 2)
 _RIGHT = (1, 2, 3, 0)
 

@@ -18,7 +18,7 @@ from karel_nlu.errors import KarelError
 from karel_nlu.ptr import spatial
 from karel_nlu.ptr.memory import Memory
 from karel_nlu.ptr.spatial import ROBOT, Group, Landmark, Place
-from karel_nlu.stp.predicate import Entity, Predicate, Relation
+from karel_nlu.stp.predicate import Entity, Relation
 from karel_nlu.world.model import View, World
 
 Referent = Landmark
@@ -137,7 +137,7 @@ def _mode(e: Entity) -> tuple[str, int]:
         return "all", 1
     if e.count is not None and e.count > 1:
         return "count", e.count
-    if e.det in ("a", "any") or (e.other and e.det is None and False):
+    if e.det in ("a", "any"):
         return "any", 1
     if e.plural and e.det in ("the", None) and e.kind not in ("region",):
         return "all", 1
@@ -458,7 +458,7 @@ def _pick(e: Entity, pool: list[Referent], ctx: Context) -> list[Referent]:
             if not lms:
                 return []
             sign = 1 if r.concept == "nearest" else -1
-            pool = _extreme(pool, lambda ref: sign * min(spatial.distance(world, _as_lm(ref), lm) for lm in lms))
+            pool = _extreme(pool, lambda ref: sign * min(spatial.distance(world, ref, lm) for lm in lms))
     if e.superlative and pool:
         pool = _superlative(e.superlative, pool, ctx)
     if positions and pool and e.kind not in ("region",) and len(pool) > 1:
@@ -484,9 +484,6 @@ _SIDE_SUPERLATIVE = {"left": "leftmost", "right": "rightmost", "back": "backmost
                      "east": "rightmost", "west": "leftmost", "north": "frontmost", "south": "backmost",
                      "top": "top", "bottom": "bottom"}
 
-
-def _as_lm(ref: Referent) -> Landmark:
-    return ref
 
 
 def _extreme(pool: list[Referent], key) -> list[Referent]:
@@ -584,14 +581,3 @@ def ambiguity_message(e: Entity, options: list[Referent], world: World) -> str:
     phrase = e.with_(det=None).text(det=False)
     listed = ", ".join(names[:-1]) + " or " + names[-1] if len(names) > 1 else names[0]
     return f"Which {phrase} do you mean: {listed}?"
-
-
-def predicate_entities(p: Predicate) -> list[Entity]:
-    out = []
-    for x in (p.object, p.goal):
-        if isinstance(x, Entity):
-            out.append(x)
-        elif isinstance(x, Predicate):
-            out.extend(predicate_entities(x))
-    return out
-

@@ -24,7 +24,7 @@ from karel_nlu.ptr.goals import (
     RobotAt,
 )
 from karel_nlu.ptr.referents import Context, Grounding, GroundingError, ground, kind_of
-from karel_nlu.ptr.spatial import ROBOT, Group, Place, Target
+from karel_nlu.ptr.spatial import ROBOT, Place, Target
 from karel_nlu.stp.lexicon import Lexicon
 from karel_nlu.stp.predicate import Entity, Predicate
 from karel_nlu.world import physics
@@ -530,4 +530,3 @@ def _fragment(p: Predicate, obj: Entity | None, ctx: Context) -> Intent:
 _SCHEMAS = {"fragment": _fragment, "build": _build, "take": _take, "keep": _keep, "place": _place, "drop": _drop, "travel": _travel, "turn": _turn,
             "release": _release, "grasp": _grasp, "create": _create, "align": _align, "collect": _collect}
 
-_ = Group

@@ -245,10 +245,7 @@ def _halves(world: World) -> dict[str, Place]:
 # ----- tests -------------------------------------------------------------------
 def _dxdy(world: World, x: str, lm: Landmark) -> tuple[float, float]:
     px, py = point(world, x)
-    if isinstance(lm, Place):
-        lx, ly = point(world, lm)
-    else:
-        lx, ly = point(world, lm)
+    lx, ly = point(world, lm)
     return px - lx, py - ly
 
 
@@ -321,42 +318,16 @@ def _at(world: World, x: str, lm: Landmark) -> bool:
     return world.cell_of(x) == cell_of(world, lm)
 
 
-def _left(world: World, x: str, lm: Landmark) -> bool:
-    """Left of: further west, within the quarter-turn that opens that way."""
+def _ahead(world: World, x: str, lm: Landmark, concept: str) -> bool:
+    """Left of, in front of, ...: further that way than the landmark, within
+    the quarter-turn that opens that way. The way is `direction_delta`'s, the
+    same one the places of these concepts are found by (front is north in a
+    top view, along Karel's heading in a side view)."""
+    step = direction_delta(world, concept)
     dx, dy = _dxdy(world, x, lm)
-    return dx < 0 and (world.view is View.SIDE or abs(dy) <= abs(dx))
-
-
-def _right(world: World, x: str, lm: Landmark) -> bool:
-    dx, dy = _dxdy(world, x, lm)
-    return dx > 0 and (world.view is View.SIDE or abs(dy) <= abs(dx))
-
-
-def _front(world: World, x: str, lm: Landmark) -> bool:
-    """In front of: beyond the landmark, seen from the viewer (north of it
-    in a top view; ahead of it along the robot's heading in a side view)."""
-    if world.view is View.SIDE:
-        return _toward_robot(world, x, lm, -1)
-    dx, dy = _dxdy(world, x, lm)
-    return dy > 0 and abs(dx) <= abs(dy)
-
-
-def _back(world: World, x: str, lm: Landmark) -> bool:
-    if world.view is View.SIDE:
-        return _toward_robot(world, x, lm, 1)
-    dx, dy = _dxdy(world, x, lm)
-    return dy < 0 and abs(dx) <= abs(dy)
-
-
-def _toward_robot(world: World, x: str, lm: Landmark, sign: int) -> bool:
-    rx = world.robot.cell[0]
-    lx = cell_of(world, lm)[0]
-    xx = world.cell_of(x)[0]
-    if rx == lx:
-        return False
-    toward = 1 if rx > lx else -1
-    return (xx - lx) * toward * sign > 0 and world.level_of(x) == (world.level_of(members(world, lm)[0])
-                                                                    if members(world, lm) else 0)
+    along = dx * step[0] + dy * step[1]
+    across = abs(dx * step[1]) + abs(dy * step[0])
+    return along > 0 and across <= along
 
 
 def _neighbours(world: World, c: Cell) -> list[Cell]:
@@ -384,10 +355,6 @@ def _near(world: World, x: str, lm: Landmark) -> bool:
     return (cx, cy) != (lx, ly) and max(abs(cx - lx), abs(cy - ly)) <= 2
 
 
-def _between(world: World, x: str, lm: Landmark) -> bool:
-    return False  # needs two landmarks: see between()
-
-
 def between(world: World, x: str, a: Landmark, b: Landmark) -> bool:
     (ax, ay), (bx, by) = cell_of(world, a), cell_of(world, b)
     cx, cy = world.cell_of(x)
@@ -408,10 +375,9 @@ def _align(world: World, x: str, lm: Landmark) -> bool:
     return cx == lx or (world.view is not View.SIDE and cy == ly)
 
 
-def _compass(axis: int, sign: int):
+def _way(concept: str):
     def test(world: World, x: str, lm: Landmark) -> bool:
-        d = _dxdy(world, x, lm)
-        return d[axis] * sign > 0
+        return _ahead(world, x, lm, concept)
     return test
 
 
@@ -421,10 +387,10 @@ def _from(world: World, x: str, lm: Landmark) -> bool:
 
 _TESTS = {
     "on": _on, "in": _in, "above": _above, "below": _below, "at": _at, "overlap": _at,
-    "left": _left, "right": _right, "front": _front, "back": _back,
-    "next to": _next_to, "beside": _next_to, "near": _near, "between": _between,
+    "left": _way("left"), "right": _way("right"), "front": _way("front"), "back": _way("back"),
+    "next to": _next_to, "beside": _next_to, "near": _near,
     "centre": _centre, "align": _align, "parallel": _align,
-    "north": _compass(1, 1), "south": _compass(1, -1), "east": _compass(0, 1), "west": _compass(0, -1),
+    "north": _way("north"), "south": _way("south"), "east": _way("east"), "west": _way("west"),
     "from": _from, "to": _at,
 }
 

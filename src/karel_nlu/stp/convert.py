@@ -17,7 +17,7 @@ from dataclasses import dataclass, field, replace
 from karel_nlu.errors import KarelError
 from karel_nlu.stp.lexicon import Lexicon, lexicon
 from karel_nlu.stp.parser import Alt, Forest, TooTangled, build_chart
-from karel_nlu.stp.predicate import Entity, Predicate, Relation
+from karel_nlu.stp.predicate import Entity, Predicate
 from karel_nlu.stp.semantics import Actions, Sequence, leaf
 from karel_nlu.stp.tokens import InputError, Lattice, UnknownWord, Word, lattice, speller, words
 
@@ -238,4 +238,4 @@ def resolve_one(preds: tuple[Predicate, ...]) -> tuple[Predicate, ...]:
     return tuple(fix_pred(p) for p in preds)
 
 
-__all__ = ["Conversion", "NotUnderstood", "Reading", "Relation", "convert"]
+__all__ = ["Conversion", "NotUnderstood", "Reading", "convert"]

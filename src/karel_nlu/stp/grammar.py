@@ -89,7 +89,6 @@ VP -> V OBJ                     : vp_obj
 VP -> V OBJ GOAL                : vp_obj_goal
 VP -> V OBJ CONJ GOAL           : vp_obj_comma_goal
 VP -> V GOAL                    : vp_goal
-VP -> V OF OBJ                  : vp_of_obj 1
 VP -> V GOAL OBJ                : vp_goal_obj 1
 VP -> V PRT                     : vp_prt
 VP -> V PRT OBJ                 : vp_prt_obj
@@ -214,7 +213,6 @@ def parse_rules(text: str) -> list[Rule]:
 
 
 RULES = parse_rules(RULES_TEXT)
-PRETERMINALS = frozenset(s for r in RULES for s in r.rhs) - frozenset(r.lhs for r in RULES)
 
 
 @lru_cache(maxsize=1)

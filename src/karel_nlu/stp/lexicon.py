@@ -94,9 +94,6 @@ class Lexicon:
         """Multi-word entries, for the tokenizer to merge."""
         return [tuple(p.split(" ")) for p in self.senses if " " in p]
 
-    def single_words(self) -> list[str]:
-        return [w for w in self.senses if " " not in w and w != NUMBER]
-
     def verb_with_particle(self, head: str, particle: str) -> Verb | None:
         """The entry for a verb whose particle came after its object."""
         return self.verbs.get(f"{head} {particle}")

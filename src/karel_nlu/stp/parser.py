@@ -136,7 +136,6 @@ def initial_only() -> frozenset:
 @lru_cache(maxsize=1)
 def first_sets() -> dict:
     """For each grammar symbol, the lexical categories it can begin with."""
-    from nltk.grammar import Nonterminal
 
     grammar, _ = compiled()
     first: dict = {}
@@ -156,7 +155,6 @@ def first_sets() -> dict:
             if add:
                 first[p.lhs()] |= add
                 changed = True
-    _ = Nonterminal
     return {k: frozenset(v) for k, v in first.items()}
 
 

@@ -205,11 +205,6 @@ class Actions:
     def vp_prt_goal(self, v, prt, goal):
         return self._vp(v, None, goal, prt)
 
-    def vp_of_obj(self, v, of, obj):
-        # "grab hold of", split; "get of" is not English, so only for verbs
-        # the lexicon knows with "of" ("let go of" is one entry).
-        return None
-
     def vp_dative(self, v, who: Entity, obj):
         """"bring me the ball", "give me the box": to the person named first."""
         if who.kind not in ("speaker", "robot") or not isinstance(obj, Entity):
@@ -478,8 +473,6 @@ class Actions:
     def ppm(p: Lex, np: Entity):
         r: Rel = p.value
         if r.concept == "between":
-            return None
-        if r.concept == "nearest" and np.kind == "robot" and False:
             return None
         return Relation(r.concept, (np,), word=r.word)
 
