@@ -22,6 +22,7 @@
 #   base:     the atomic verbs it reduces to, in order
 #   frame:    argument patterns it takes: "object goal", "object", "goal", "none"
 #   goal:     the destination when a sentence gives none (e.g. "put down": here)
+#   with:     true when "with" can name the goal ("align the claw with the ball")
 #   forms:    irregular inflections of the entry's own word (took, taken);
 #             regular ones are derived for every word
 # Words that may follow a verb as its particle, also after the object
@@ -87,7 +88,7 @@ verbs:
             frame: [object, object goal]}
   face: {words: [face, "look at", "turn to", "turn towards", "turn toward", point], base: [rotate],
          frame: [object, goal]}
-  align: {words: [align, "line up"], base: [align], frame: [object goal, goal]}
+  align: {words: [align, "line up"], base: [align], frame: [object goal, goal], with: true}
   make appear: {words: ["make appear"], base: [appear], frame: [object goal]}
   build: {words: [build, construct, assemble, "put together", erect], base: [build], frame: [object goal, object],
           forms: [built]}

@@ -132,6 +132,9 @@ polite: ["tell me", "can you tell me", "could you tell me", "please tell me", "d
          "i would like you to", "i need you to", "you should", "you must", "you need to",
          "go ahead and", "try to", "be so kind as to", ok, okay, so, robot, karel, hey, hi, hello,
          well, "now please", "please just", "i want to", "you can", "i would like to"]
+# Greetings, answered as such before Karel says what it can do.
+greetings: [hello, hi, hey, "good morning", "good afternoon", "good evening", greetings, howdy]
+
 # Fillers are dropped before parsing; keep out any word with another use.
 fillers: [just, exactly, carefully, slowly, gently, quickly, directly, immediately, simply, precisely, currently,
           initially, "right now", "for me", "as well", also, again, "once more", still, already, actually,

@@ -99,7 +99,7 @@ def entry(name: str, *lines: str) -> str:
 # syntax errors are worded by the YAML library, so only their start is fixed.
 INSERTED = [
     ("verbs.yaml", "verbs", entry("zzverb", "words: [zzverb]", "base: [move]", "colour: red"),
-     "unknown key 'colour' in verb 'zzverb' (known keys: base, forms, frame, goal, words)"),
+     "unknown key 'colour' in verb 'zzverb' (known keys: base, forms, frame, goal, with, words)"),
     ("verbs.yaml", "verbs", entry("zzverb", "words: [zzverb]", "frame: [object]", "base: [pick]"),
      "verb 'zzverb' reduces to 'pick', which is not an atomic verb"),
     ("verbs.yaml", "verbs", entry("zzverb", "words: [zzverb]", "base: [lift]", "frame: [sideways]"),

@@ -157,6 +157,20 @@ class KnowledgeBase:
     def type(self, name: str) -> ThingType:
         return self.types[name]
 
+    def size(self, word: str) -> str | None:
+        """The canonical size a word names (small, medium, large), or None."""
+        word = " ".join(word.lower().split())
+        sizes, _ = self.sections.get("sizes", ({}, ""))
+        for name, words in sizes.items():
+            if word == name or word in [str(w).lower() for w in words]:
+                return name
+        return None
+
+    def words(self, section: str) -> list[str]:
+        """A plain word list of the knowledge base ("greetings")."""
+        data, _ = self.sections.get(section, ([], ""))
+        return [" ".join(str(w).lower().split()) for w in data] if isinstance(data, list) else []
+
 
 def _files(directory: Path) -> list[Path]:
     return sorted(p for p in directory.glob("*.yaml"))

@@ -245,7 +245,7 @@ class Session:
         p = self.pending
         assert p is not None
         options = list(p.question.options)
-        choice = _pick_by_number(line, len(options))
+        choice = _pick_by_number(line, len(options), self.lex)
         if choice is None:
             choice = self._pick_by_words(line, options, p.question.entity)
         if choice is None:
@@ -342,17 +342,18 @@ def _is_command(reading) -> bool:
     return not (len(reading.predicates) == 1 and reading.predicates[0].verb == "fragment")
 
 
-_ORDINAL_WORDS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "last": -1,
-                  "one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
-
-
-def _pick_by_number(line: str, n: int) -> int | None:
+def _pick_by_number(line: str, n: int, lex) -> int | None:
+    """"2", "the second", "number two", "the last": an option by its number,
+    with the numbers and ordinals of the lexicon."""
     words = re.findall(r"[a-z0-9]+", line.lower())
     words = [w for w in words if w not in ("the", "one", "number", "no", "please")] or words
     if len(words) != 1:
         return None
     w = words[0]
-    k = int(w) if w.isdigit() else _ORDINAL_WORDS.get(w)
+    if w.isdigit():
+        k = int(w)
+    else:
+        k = next((s.value for s in lex.lookup(w) if s.cat in ("ORD", "NUM") and isinstance(s.value, int)), None)
     if k is None:
         return None
     if k == -1:
@@ -385,12 +386,11 @@ def _outside(out: Outcome) -> bool:
     return True
 
 
-_GREETINGS = ("hello", "hi", "hey", "good morning", "good afternoon", "good evening", "greetings")
-
-
 def _outside_reason(out: Outcome) -> str:
+    from karel_nlu.knowledge import knowledge
+
     words = out.conversion.words if out.conversion else ()
-    if words and " ".join(words).startswith(_GREETINGS):
+    if words and " ".join(words).startswith(tuple(knowledge().words("greetings"))):
         return "Hello!"
     if out.error is not None and out.error.kind == "unknown_word":
         return f"I don't know the word '{out.error.word}', and I think that is outside my world."

@@ -234,7 +234,7 @@ def execute(text: str | Conversion, world: World, memory: Memory | None = None, 
                    and a.reading.cost < best.reading.cost]
         if ask and cheaper:
             return _clarify(conv, cheaper[0], world, memory, trace)
-        return _success(conv, best, world, trace)
+        return _success(conv, best, world, trace, lex)
     failed = sorted(attempts, key=lambda a: (a.reading.cost, _ERROR_ORDER.get(a.error.kind, 9)))
     first = failed[0]
     if ask and isinstance(first.error, Ambiguous):
@@ -291,8 +291,7 @@ def _clarify(conv: Conversion, att: _Attempt, world: World, memory: Memory, trac
                    question=exc)
 
 
-def _success(conv: Conversion, att: _Attempt, world: World, trace: list) -> Outcome:
-    lex = lexicon()
+def _success(conv: Conversion, att: _Attempt, world: World, trace: list, lex: Lexicon) -> Outcome:
     trace.extend(_reading_trace(att.reading, lex))
     for d in att.done:
         trace.extend(_done_trace(d))

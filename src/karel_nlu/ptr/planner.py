@@ -130,6 +130,29 @@ class _Grid:
         return (y - self.y0) * self.w + (x - 1)
 
 
+_GRIDS: dict[tuple, _Grid] = {}
+
+
+def _grid(world: World) -> _Grid:
+    """The world's grid, shared by every world with the same walls (and, in
+    a side view, the same solid things): a plan's steps change the world but
+    rarely what the robot can pass, so the grid is built once, not per step."""
+    grid = world.memo.get("grid")
+    if grid is not None:
+        return grid
+    key: tuple = (world.view, world.size, world.walls)
+    if world.view is View.SIDE:
+        key += (tuple(sorted((c, tuple(world.things[t].height for t in s), tuple(
+            physics.blocks_path(world.things[t], world) for t in s)) for c, s in world.stacks.items() if s)),)
+    grid = _GRIDS.get(key)
+    if grid is None:
+        if len(_GRIDS) > 16:
+            _GRIDS.clear()
+        grid = _GRIDS[key] = _Grid(world)
+    world.memo["grid"] = grid
+    return grid
+
+
 _LEFT = (3, 0, 1, 2)
 _RIGHT = (1, 2, 3, 0)
 
@@ -148,9 +171,7 @@ def path(world: World, goal_cell: Cell, goal_level: int | None, deadline: _Deadl
     gx, gy = (goal_cell[0], goal_level if goal_level is not None else r.level) if side else goal_cell
     if (sx, sy) == (gx, gy) and (facing is None or facing == r.facing):
         return []
-    grid = world.memo.get("grid")
-    if grid is None:
-        grid = world.memo["grid"] = _Grid(world)
+    grid = _grid(world)
     where = world.display(goal_cell, goal_level or 0)
     blocked = NoPlan(f"I can't get to ({where[0]}, {where[1]}): the way there is blocked.")
     if not (1 <= gx <= grid.w and grid.y0 <= gy < grid.y0 + grid.h):

@@ -274,9 +274,8 @@ def _fits(tid: str, e: Entity, ctx: Context) -> bool:
 
 
 def _size_fits(have: str | None, want: str) -> bool:
-    sizes = {"small": "small", "little": "small", "tiny": "small", "large": "large", "big": "large",
-             "huge": "large", "medium": "medium"}
-    return have is not None and sizes.get(have, have) == sizes.get(want, want)
+    # both canonical: world files and the lexicon map size words through knowledge/words.yaml
+    return have is not None and have == want
 
 
 def _groups(e: Entity, ctx: Context, member_kind: str | None = None) -> list[Referent]:
@@ -534,11 +533,13 @@ def _level(world: World, r: Referent) -> int:
     return 0
 
 
+_SIZE_RANK = {"small": 1, "medium": 2, "large": 3}  # the canonical sizes of knowledge/words.yaml
+
+
 def _bulk(world: World, r: Referent) -> float:
-    sizes = {"small": 1, "little": 1, "tiny": 0.5, "medium": 2, "large": 3, "big": 3, "huge": 4}
     if isinstance(r, str):
         t = world.things[r]
-        return sizes.get(t.size or "medium", 2) * t.height
+        return _SIZE_RANK.get(t.size or "medium", 2) * t.height
     if isinstance(r, Group):
         return len(r.ids)
     return 0

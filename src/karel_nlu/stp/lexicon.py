@@ -41,6 +41,7 @@ class Verb:
     particle: str | None = None  # "up" for "pick up"
     head: str = ""  # the verb word without its particle ("pick")
     needs_particle: bool = False  # "make" of "make ... appear" is no verb on its own
+    takes_with: bool = False  # "with" may name its goal ("align the claw with the ball")
 
     @property
     def predicate_verb(self) -> str:
@@ -204,7 +205,8 @@ def _add_verbs(lex: Lexicon, kb: KnowledgeBase) -> None:
     for name, spec in verbs.items():
         what = f"verb '{name}'"
         spec = c.mapping(spec, verbs.key_line(name), what)
-        c.keys(spec, {"words", "base", "frame", "goal", "forms"}, what)
+        c.keys(spec, {"words", "base", "frame", "goal", "forms", "with"}, what)
+        takes_with = c.boolean(spec, "with", False)
         base = tuple(_words(c, spec.get("base", [name]), spec.key_line("base"), f"'base' of {what}"))
         for b in base:
             if b not in lex.atomic:
@@ -218,7 +220,8 @@ def _add_verbs(lex: Lexicon, kb: KnowledgeBase) -> None:
         for word in _words(c, spec.get("words", [name]), spec.key_line("words"), f"'words' of {what}"):
             parts = word.split(" ")
             particle = parts[1] if len(parts) == 2 and parts[1] in lex.particles else None
-            entry = Verb(name=name, base=base, frames=frames, goal=goal, particle=particle, head=parts[0])
+            entry = Verb(name=name, base=base, frames=frames, goal=goal, particle=particle, head=parts[0],
+                         takes_with=takes_with)
             lex.verbs[word] = entry
             lex.add(word, Sense("V", entry))
             for form, inflected in verb_forms(word).items():

@@ -164,7 +164,7 @@ class Actions:
             goal = Predicate(verb.goal) if verb.goal != "robot" else Predicate("to", goal=Entity("robot", "robot"))
         if obj is not None and obj.kind == "speaker":
             return None
-        if goal is not None and goal.word == "with" and "align" not in verb.base:
+        if goal is not None and goal.word == "with" and not verb.takes_with:
             return None
         p = Predicate(verb=verb.predicate_verb, object=obj, goal=goal, base=verb.base, word=v.text)
         return [(p, extra)]
@@ -548,7 +548,7 @@ class Actions:
 
     @staticmethod
     def goal_with(w: Lex, np: Entity):
-        """"align the claw with the ball": only aligning takes "with" as its goal."""
+        """"align the claw with the ball": for the verbs knowledge/verbs.yaml marks `with`."""
         return Predicate("to", goal=np, word="with")
 
     @staticmethod

@@ -30,7 +30,6 @@ from karel_nlu.yamlfile import Map, Seq
 _TOP_KEYS = {"name", "view", "size", "robot", "walls", "things", "words", "paint"}
 _ROBOT_KEYS = {"at", "facing", "bag", "holding", "name", "kind", "level"}
 _THING_KEYS = {"id", "type", "color", "colour", "size", "height", "at", "on", "in", "level"}
-_SIZES = {"small", "medium", "large", "tiny", "big", "huge", "little"}
 
 
 class _Reader:
@@ -158,12 +157,17 @@ def load_text(text: str, path: str = "<world>") -> World:
         color_key = "color" if "color" in spec else "colour"
         color = _canonical_color(spec.get(color_key), spec.key_line(color_key), r)
         size = spec.get("size")
-        if size is not None and (not isinstance(size, str) or size.lower() not in _SIZES):
-            raise r.fail(spec.key_line("size"), f"size must be one of {', '.join(sorted(_SIZES))}")
+        if size is not None:
+            canonical = knowledge().size(size) if isinstance(size, str) else None
+            if canonical is None:
+                names = ", ".join(knowledge().sections["sizes"][0])
+                raise r.fail(spec.key_line("size"), f"size must be one of {names}, or a word for one "
+                                                    f"(big, little, ...), not {size!r}")
+            size = canonical
         height = spec.get("height", physics.kind(kind).height)
         if isinstance(height, bool) or not isinstance(height, int) or height < 1:
             raise r.fail(spec.key_line("height"), f"height must be a whole number of levels, not {height!r}")
-        things[tid] = Thing(tid, kind, color, size.lower() if size else None, height)
+        things[tid] = Thing(tid, kind, color, size, height)
         given = [k for k in ("at", "on", "in") if k in spec]
         if len(given) > 1:
             raise r.fail(line, f"give one of at, on or in for '{tid}', not {' and '.join(given)}")
