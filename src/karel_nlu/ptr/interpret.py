@@ -166,16 +166,16 @@ def _best_choice(reading: Reading, exc: Ambiguous, world: World, memory: Memory,
 
 
 def _simplicity(att: _Attempt) -> tuple:
-    indirect = sum(1 for d in att.done for o in d.intent.goal.options[:1] for lit in o
+    indirect = sum(1 for d in att.done for lit in d.plan.option
                    if getattr(getattr(lit, "target", None), "indirect", False))
     return (att.idle, indirect, att.steps, att.length)
 
 
 def _destination(d: Done) -> None:
     """Figure 4's reference point, exact destination and displacement, from
-    the first literal that puts something (or the robot) somewhere."""
-    conj = next((o for o in d.intent.goal.options if _plan_matches(d, o)), d.intent.goal.options[0])
-    for lit in conj:
+    the first literal of the plan's option that puts something (or the
+    robot) somewhere."""
+    for lit in d.plan.option:
         target = getattr(lit, "target", None)
         if isinstance(lit, (Placed, Created, RobotAt)) and target is not None:
             d.reference, d.exact = target.reference, target.exact
@@ -183,22 +183,6 @@ def _destination(d: Done) -> None:
             start = w.display(w.robot.cell, w.robot.level)
             d.displacement = (d.exact[0] - start[0], d.exact[1] - start[1])
             return
-
-
-def _plan_matches(d: Done, option) -> bool:
-    w = d.world_after
-    for lit in option:
-        if isinstance(lit, Placed):
-            if lit.thing not in w.things or w.is_held(lit.thing) != lit.keep_holding:
-                return False
-            if not lit.keep_holding and w.cell_of(lit.thing) != lit.target.cell:
-                return False
-        elif isinstance(lit, RobotAt) and w.robot.cell != lit.cell:
-            return False
-        elif isinstance(lit, Created):
-            if not any(w.cell_of(t) == lit.target.cell for t in w.things if w.things[t].type == lit.item):
-                return False
-    return True
 
 
 def _rank(att: _Attempt) -> tuple:

@@ -35,7 +35,7 @@ from karel_nlu.ptr.spatial import Target
 from karel_nlu.world import actions as A
 from karel_nlu.world import physics
 from karel_nlu.world.actions import Action, ActionError
-from karel_nlu.world.model import Cell, Heading, View, World
+from karel_nlu.world.model import Cell, Heading, Thing, View, World
 
 BUDGET_SECONDS = 2.0
 
@@ -59,6 +59,7 @@ class Step:
 class Plan:
     steps: list[Step] = field(default_factory=list)
     world: World | None = None  # the world after the plan
+    option: Conjunction = ()  # the goal's option this plan achieves
 
     @property
     def actions(self) -> list[Action]:
@@ -68,13 +69,17 @@ class Plan:
         return sum(len(s.actions) for s in self.steps)
 
 
+class OutOfTime(NoPlan):
+    """The planner's time budget ran out: no other option is tried."""
+
+
 class _Deadline:
     def __init__(self, seconds: float):
         self.end = time.perf_counter() + seconds
 
     def check(self) -> None:
         if time.perf_counter() > self.end:
-            raise NoPlan("I could not find a plan in time; the world may be too large or too "
+            raise OutOfTime("I could not find a plan in time; the world may be too large or too "
                          "closed in for this.")
 
 
@@ -332,12 +337,8 @@ class _Planner:
         self.run(acts, f"put {name} {self.target_text(target)}", moved=(held,), kind="place")
 
     def put_item(self, item: str, target: Target) -> None:
-        t = physics.kind(item)
-        probe = self.world.things.get("__probe__")
-        assert probe is None
-        from karel_nlu.world.model import Thing
-
-        self._check_target(Thing("__new__", item, None, None, t.height), target)
+        # the item has no id until it is put down: check the target with a stand-in
+        self._check_target(Thing("", item, None, None, physics.kind(item).height), target)
         acts = self.go_to_column(target.cell) + [Action("put", item, inside=target.into is not None)]
         self.run(acts, f"put a {item} {self.target_text(target)}", kind="create")
 
@@ -523,11 +524,12 @@ def plan(world: World, goal: Goal, seconds: float = BUDGET_SECONDS) -> Plan:
     for conj in goal.options:
         try:
             p = plan_conjunction(world, conj, deadline, not goal.ordered)
+        except OutOfTime:
+            raise
         except (NoPlan, ActionError) as exc:
-            if isinstance(exc, NoPlan) and "in time" in exc.message:
-                raise
             first_error = first_error or exc
             continue
+        p.option = conj
         if best is None or len(p) < len(best):
             best = p
     if best is None:

@@ -58,12 +58,12 @@ QUERY -> HAVE NP V OBJ          : q_did
 QUERY -> HAVE NP V PRT OBJ      : q_did_prt
 QUERY -> AUX NP V OBJ           : q_did
 QUERY -> AUX NP V PRT OBJ       : q_did_prt
-QUERY -> WHY AUX NP V OBJ       : q_why
-QUERY -> WHY AUX NP V PRT OBJ   : q_why_prt
+QUERY -> WHY AUX NP V OBJ       : q_past
+QUERY -> WHY AUX NP V PRT OBJ   : q_past_prt
 QUERY -> WHY                    : q_why_bare
 QUERY -> WHY AUX NP AUX PRON    : q_why_that
-QUERY -> WHEN AUX NP V OBJ      : q_when
-QUERY -> WHEN AUX NP V PRT OBJ  : q_when_prt
+QUERY -> WHEN AUX NP V OBJ      : q_past
+QUERY -> WHEN AUX NP V PRT OBJ  : q_past_prt
 QUERY -> AUX NP HAVE NP PPM     : q_own_rel
 
 # --- statements: what `expect:` lines check, and things people tell Karel

@@ -837,14 +837,15 @@ class QueryActions:
         return QueryActions.q_did(aux, np, v, obj)
 
     @staticmethod
-    def q_why(w, aux, np: Entity, v: Lex, obj: Entity):
+    def q_past(w: Lex, aux, np: Entity, v: Lex, obj: Entity):
+        """"why did you move the green block?", "when did you pick it up?"."""
         if np.kind != "robot":
             return None
-        return _q("why", v.value.predicate_verb, obj, subject=np)
+        return _q(w.value, v.value.predicate_verb, obj, subject=np)
 
     @staticmethod
-    def q_why_prt(w, aux, np: Entity, v: Lex, prt: Lex, obj: Entity):
-        return QueryActions.q_why(w, aux, np, v, obj)
+    def q_past_prt(w: Lex, aux, np: Entity, v: Lex, prt: Lex, obj: Entity):
+        return QueryActions.q_past(w, aux, np, v, obj)
 
     @staticmethod
     def q_why_bare(w):
@@ -857,16 +858,6 @@ class QueryActions:
         if np.kind != "robot" or do.text not in ("do", "done") or pron.value not in ("that", "it"):
             return None
         return _q("why-again", "do", subject=_ROBOT)
-
-    @staticmethod
-    def q_when(w, aux, np: Entity, v: Lex, obj: Entity):
-        if np.kind != "robot":
-            return None
-        return _q("when", v.value.predicate_verb, obj, subject=np)
-
-    @staticmethod
-    def q_when_prt(w, aux, np: Entity, v: Lex, prt: Lex, obj: Entity):
-        return QueryActions.q_when(w, aux, np, v, obj)
 
     @staticmethod
     def q_own_rel(aux, np: Entity, have, obj: Entity, rel):
