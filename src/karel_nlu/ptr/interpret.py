@@ -224,13 +224,7 @@ def execute(text: str | Conversion, world: World, memory: Memory | None = None, 
     if ask and isinstance(first.error, Ambiguous):
         return _clarify(conv, first, world, memory, trace)
     trace.extend(_reading_trace(first.reading, lex))
-    message = first.error.message
-    notes = [f"I read '{t}' as '{r}'" for t, r in first.reading.corrections]
-    if first.reading.skipped:
-        # say what was left out to get this far: the person may want to rephrase it
-        notes.append("I could not make sense of " + " and ".join(f"'{w}'" for w in first.reading.skipped))
-    if notes:
-        message += f" ({'; '.join(notes)}.)"
+    message = first.error.message + _repairs(first.reading)
     return Outcome("error", message, world, memory, conv, first.reading, trace=trace, error=first.error)
 
 
@@ -264,7 +258,7 @@ def _ask(conv: Conversion, world: World, memory: Memory, lex: Lexicon, trace: li
             continue
         trace.extend(_reading_trace(r, lex))
         mem = memory.mention(a.things[:1] if len(a.things) == 1 else a.things).turn(a.things)
-        return Outcome("answer", a.message, world, mem, conv, r, trace=trace, answer=a, guesses=ctx.guesses)
+        return Outcome("answer", a.message + _repairs(r), world, mem, conv, r, trace=trace, answer=a, guesses=ctx.guesses)
     err = first or KarelError("I don't know how to answer that.")
     return Outcome("error", err.message, world, memory, conv, conv.best, trace=trace, error=err)
 
@@ -275,12 +269,21 @@ def _clarify(conv: Conversion, att: _Attempt, world: World, memory: Memory, trac
                    question=exc)
 
 
+def _repairs(reading: Reading) -> str:
+    """What was corrected or left out to read the sentence: always said, in
+    the answer itself, so that it shows with the explanations off too."""
+    notes = [f"I read '{t}' as '{r}'" for t, r in reading.corrections]
+    if reading.skipped:
+        notes.append("I left out " + " and ".join(f"'{w}'" for w in reading.skipped))
+    return f" ({'; '.join(notes)}.)" if notes else ""
+
+
 def _success(conv: Conversion, att: _Attempt, world: World, trace: list, lex: Lexicon) -> Outcome:
     trace.extend(_reading_trace(att.reading, lex))
     for d in att.done:
         trace.extend(_done_trace(d))
     nothing = [d.intent.nothing_to_do for d in att.done if d.intent.nothing_to_do and not d.plan.steps]
-    message = nothing[0] if nothing and len(att.done) == 1 else _summary(att)
+    message = (nothing[0] if nothing and len(att.done) == 1 else _summary(att)) + _repairs(att.reading)
     return Outcome("done", message, att.world, att.memory, conv, att.reading, att.done, trace,
                    guesses=att.guesses)
 
