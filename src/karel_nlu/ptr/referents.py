@@ -55,6 +55,8 @@ class Context:
     choices: dict = field(default_factory=dict)  # entity -> chosen referent (after a question)
     then_it: bool = False  # the next command of the sentence acts on "it"
     dialogue: Any = None  # dialogue.DialogueState: taught names and kinds, ownership, history
+    # landmarks of relations, grounded once per context, not once per candidate
+    landmark_cache: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -378,6 +380,10 @@ _POOL_RELATIONS = _SUPERLATIVE_RELATIONS + ("near",)
 
 
 def _landmarks(r: Relation, ctx: Context) -> list[Referent]:
+    key = (r, tuple(ctx.mentioned))  # "the other block" depends on what was mentioned
+    cached = ctx.landmark_cache.get(key)
+    if cached is not None:
+        return cached
     out: list[Referent] = []
     for lm in r.landmarks:
         if isinstance(lm, Entity):
@@ -385,6 +391,7 @@ def _landmarks(r: Relation, ctx: Context) -> list[Referent]:
                 out.extend(candidates(lm, ctx))
             except GroundingError:
                 continue
+    ctx.landmark_cache[key] = out
     return out
 
 
